@@ -142,6 +142,11 @@ void read_loading(CaseReader& r, CaseConfig& c) {
     s.fail("target_displacement", "exceeds half the specimen height");
   l.no_slip = s.choice("friction", "frictionless", {"frictionless", "no_slip"}) == "no_slip";
   l.layers = int(s.integer("layers", l.layers, 0, 20));
+  l.initial_velocity = s.choice("initial_velocity", "rest", {"rest", "homogeneous"}) == "rest"
+                           ? InitialVelocity::Rest
+                           : InitialVelocity::Homogeneous;
+  if (l.initial_velocity == InitialVelocity::Homogeneous && l.ramp_time > 0)
+    s.fail("initial_velocity", "\"homogeneous\" starts at full speed: remove loading.ramp_time");
   s.finish();
 }
 

@@ -90,12 +90,15 @@ std::string resolved_toml(const CaseConfig& c, const Derived& d, const Specimen*
            {"integrator", n.integrator == IntegratorKind::Leapfrog ? "leapfrog" : "odeint_verlet"},
            {"damping", n.damping},
            {"reorder_every", n.reorder_every}}},
-      {"loading", toml::table{{"velocity", l.velocity},
-                              {"displacement_per_step", l.displacement_per_step},
-                              {"ramp_time", l.ramp_time},
-                              {"target_displacement", l.target_displacement},
-                              {"friction", l.no_slip ? "no_slip" : "frictionless"},
-                              {"layers", l.layers}}},
+      {"loading",
+       toml::table{{"velocity", l.velocity},
+                   {"displacement_per_step", l.displacement_per_step},
+                   {"ramp_time", l.ramp_time},
+                   {"target_displacement", l.target_displacement},
+                   {"friction", l.no_slip ? "no_slip" : "frictionless"},
+                   {"initial_velocity",
+                    l.initial_velocity == InitialVelocity::Rest ? "rest" : "homogeneous"},
+                   {"layers", l.layers}}},
   };
   toml::array flaws;
   for (const Flaw& f : c.specimen.flaws) flaws.push_back(flaw_table(f));

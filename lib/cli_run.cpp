@@ -75,6 +75,7 @@ Summary make_summary(const CaseConfig& c, const Derived& d, const StepReport& r,
   s.numbers["shear_failures"] = double(r.shear_failures);
   s.numbers["kinetic_energy"] = r.kinetic_energy;
   s.numbers["strain_energy"] = r.strain_energy;
+  s.numbers["wave_kinetic_energy"] = r.wave_kinetic_energy;
   s.numbers["frames"] = double(t.frames);
   s.numbers["wall_seconds"] = wall;
   return s;

@@ -11,15 +11,16 @@ namespace sphrock {
 
 std::string series_header() {
   return "step,time,dt,platen_displacement,force_top,force_bottom,kinetic_energy,strain_energy,"
-         "damaged,tensile_failures,shear_failures,min_pair_distance";
+         "wave_kinetic_energy,damaged,tensile_failures,shear_failures,min_pair_distance";
 }
 
 std::string series_row(const StepReport& r) {
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%ld,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%zu,%zu,%zu,%.10g",
-                r.step, r.time, r.dt, r.platen_displacement, r.force_top, r.force_bottom,
-                r.kinetic_energy, r.strain_energy, r.damaged, r.tensile_failures, r.shear_failures,
-                r.min_pair_distance);
+  std::snprintf(buf, sizeof buf,
+                "%ld,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%zu,%zu,%zu,%.10g", r.step,
+                r.time, r.dt, r.platen_displacement, r.force_top, r.force_bottom, r.kinetic_energy,
+                r.strain_energy, r.wave_kinetic_energy, r.damaged, r.tensile_failures,
+                r.shear_failures, r.min_pair_distance);
   return buf;
 }
 

@@ -9,6 +9,7 @@
 #include "artificial.hpp"
 #include "boundary.hpp"
 #include "damage.hpp"
+#include "homogeneous_compression.hpp"
 #include "integrators.hpp"
 #include "interactions.hpp"
 #include "material.hpp"
@@ -55,6 +56,7 @@ struct Simulation::Impl {
   long nstep = 0;
   double u_side = 0.0, du_step = 0.0, t_step0 = 0.0;  // platen shortening per side
   double lc_max = 1.0;
+  double x_centre = 0.0;  // mid-line of the specimen (lateral symmetry of v_hom)
 
   explicit Impl(Setup s) : setup(std::move(s)) {}
 
@@ -125,6 +127,7 @@ struct Simulation::Impl {
     // Room for the virtual particles so that the step never reallocates.
     reserve(n_real + n_real / 2 + 1024);
     initial_pass();
+    start_velocity();
 
     const double lim = stable_dt();
     if (nu.dt > 0) {
@@ -135,6 +138,39 @@ struct Simulation::Impl {
         throw std::invalid_argument(s.str());
       }
     }
+  }
+
+  // The platens' homogeneous compression field at platen speed `speed`.
+  HomogeneousCompression homogeneous(double speed) const {
+    HomogeneousCompression f;
+    f.y_bottom = platens.y_bottom();
+    f.y_top = platens.y_top();
+    f.x_centre = x_centre;
+    f.speed = speed;
+    f.lateral_ratio = lateral_strain_ratio(setup.material.nu, setup.numerics.plane);
+    return f;
+  }
+
+  // Loading::initial_velocity: Homogeneous starts every free real particle on v_hom at the
+  // loading's first speed (the seed's displacement per step over the first stable step).
+  void start_velocity() {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (std::size_t i = 0; i < n_real; ++i) {
+      lo = std::min(lo, p.x[i].x());
+      hi = std::max(hi, p.x[i].x());
+    }
+    x_centre = 0.5 * (lo + hi);
+    const Loading& ld = setup.loading;
+    if (ld.initial_velocity != InitialVelocity::Homogeneous) return;
+    require(platens.enabled(), "loading.initial_velocity",
+            "\"homogeneous\" needs the platens (loading.platens = true)");
+    require(ld.ramp_time == 0, "loading.initial_velocity",
+            "\"homogeneous\" starts at full speed: it cannot be combined with loading.ramp_time");
+    const double dt0 = setup.numerics.dt > 0 ? setup.numerics.dt : stable_dt();
+    const double v = ld.displacement_per_step > 0 ? ld.displacement_per_step / dt0 : ld.velocity;
+    const HomogeneousCompression f = homogeneous(v);
+    for (std::size_t i = 0; i < n_real; ++i)
+      if (!fixed[i]) p.v[i] = homogeneous_velocity(p.x[i], f);
   }
 
   // Per-particle strength multipliers (Particles::strength): Weibull draws when weibull_m > 0,
@@ -415,6 +451,9 @@ struct Simulation::Impl {
     double ke = 0, se = 0, ie = 0, am = 0, dmin = std::numeric_limits<double>::infinity();
     Vec2 mom = Vec2::Zero();
     std::size_t dam = 0, nt = 0, ns = 0, imin = 0;
+    const HomogeneousCompression hom = homogeneous(dt_cur > 0 ? du_step / dt_cur : 0.0);
+    const bool moving = platens.enabled();
+    double wke = 0;
     for (std::size_t i = 0; i < n_real; ++i) {
       const Vec2& v = p.v[i];
       if (!(std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(p.x[i].x()) &&
@@ -424,6 +463,7 @@ struct Simulation::Impl {
                                " has a non-finite position, velocity, stress or density " +
                                where_when(p.x[i], nstep, t));
       ke += 0.5 * p.m[i] * v.squaredNorm();
+      wke += 0.5 * p.m[i] * (moving ? v - homogeneous_velocity(p.x[i], hom) : v).squaredNorm();
       se += p.m[i] / p.rho[i] * strain_energy_density(p.sigma[i], p.sigma_zz[i], el);
       ie += p.m[i] * p.e[i];
       mom += p.m[i] * v;
@@ -439,7 +479,12 @@ struct Simulation::Impl {
     r.kinetic_energy = ke;
     r.strain_energy = se;
     r.internal_energy = ie;
-    r.energy_ratio = se > 0 ? ke / se : (ke > 0 ? std::numeric_limits<double>::infinity() : 0.0);
+    const auto ratio = [se](double k) {
+      return se > 0 ? k / se : (k > 0 ? std::numeric_limits<double>::infinity() : 0.0);
+    };
+    r.energy_ratio = ratio(ke);
+    r.wave_kinetic_energy = wke;
+    r.wave_energy_ratio = ratio(wke);
     r.momentum = mom;
     r.angular_momentum = am;
     r.damaged = dam;

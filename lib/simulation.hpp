@@ -24,6 +24,7 @@ namespace sphrock {
 
 enum class PlaneMode { Strain, Stress };
 enum class IntegratorKind { Leapfrog, OdeintVerlet };
+enum class InitialVelocity { Rest, Homogeneous };  // see homogeneous_compression.hpp
 enum class DamageRule { Seed, CompressionOnly };  // failed particle: no force / keeps pressure only
 
 struct Material {
@@ -70,6 +71,9 @@ struct Loading {
   double target_displacement = 0.0;    // total platen shortening at which the run ends [m]
   bool no_slip = false;                // false: frictionless platens (type II mirror)
   int layers = 0;  // virtual particle layers (0 = enough for the kernel support)
+  // Rest: the specimen starts at rest (a start-up wave follows the platens in). Homogeneous: it
+  // starts with the platens' homogeneous compression field (no ramp; platens required).
+  InitialVelocity initial_velocity = InitialVelocity::Rest;
 };
 
 // Particles whose displacement is imposed: u(x0, t). Clamps are u = 0.
@@ -100,10 +104,14 @@ struct StepReport {
   std::size_t damaged = 0;
   std::size_t tensile_failures = 0, shear_failures = 0;
   double min_pair_distance = 0.0;  // smallest real-real pair distance [m]
-  double energy_ratio = 0.0;       // kinetic / strain energy (quasi-static check)
-  double internal_energy = 0.0;    // sum m e [J per m]
-  Vec2 momentum = Vec2::Zero();    // linear momentum of the real particles [kg m/s per m]
-  double angular_momentum = 0.0;   // about the origin, z component
+  double energy_ratio = 0.0;       // kinetic / strain energy
+  // Kinetic energy of v - v_hom, v_hom the platens' homogeneous compression field (equal to
+  // kinetic_energy without platens), and its ratio to the strain energy: the quasi-static check.
+  double wave_kinetic_energy = 0.0;  // [J per m]
+  double wave_energy_ratio = 0.0;
+  double internal_energy = 0.0;   // sum m e [J per m]
+  Vec2 momentum = Vec2::Zero();   // linear momentum of the real particles [kg m/s per m]
+  double angular_momentum = 0.0;  // about the origin, z component
   std::size_t virtual_particles = 0;
   long neighbor_builds = 0;  // neighbour lists built so far
 };

@@ -16,6 +16,8 @@ import runio
 SEED_FRAMES = (1e-5, 2e-5, 3e-5, 6e-5)  # the seed's contour displacements [m]
 MIN_CRACK = 5          # particles: smaller failed clusters are not counted as cracks
 ZONE_FRACTION = 0.25   # tensile zone: s1 >= this fraction of the tensile strength
+QS_ENERGY = 0.05       # quasi-static: wave kinetic / strain energy at most this before the peak
+QS_FORCE = 0.05        # quasi-static: |Ft - Fb| / max(|Ft|, |Fb|) at most this before the peak
 CRACK_FRACTION = 0.10  # cracks are extracted in the last frame with at most this damaged fraction
 
 
@@ -164,6 +166,17 @@ def analyse(build, run, outdir, name, title, crack_at=None):
     m["force_imbalance_median"] = float(np.median(imb[late])) if late.any() else math.nan
     m["kinetic_over_strain_max"] = float(ke[late].max()) if late.any() else math.nan
     m["kinetic_over_strain_end"] = float(ke[-1])
+    # Quasi-static check before the force peak (REFERENCES.md section 9): the kinetic energy of
+    # v - v_hom (the platens' homogeneous compression field; the loading motion itself is not a
+    # wave) over the strain energy, and the platen force balance, on 10 %..100 % of the peak's
+    # displacement.
+    wave = series.get("wave_kinetic_energy", series["kinetic_energy"])
+    wke = wave / np.maximum(series["strain_energy"], 1e-300)
+    pre = (u >= 0.1 * u[k]) & (u <= u[k])
+    m["wave_over_strain_max_prepeak"] = float(wke[pre].max()) if pre.any() else math.nan
+    m["force_imbalance_max_prepeak"] = float(imb[pre].max()) if pre.any() else math.nan
+    m["quasi_static_prepeak"] = bool(pre.any() and m["wave_over_strain_max_prepeak"] <= QS_ENERGY
+                                     and m["force_imbalance_max_prepeak"] <= QS_FORCE)
 
     # tension before failure: the 0.01 mm frame, intact particles
     f01 = sel[0][2]

@@ -294,12 +294,15 @@ def main():
                      f"{m['dx'] * 1e3:.4f}", m["steps"], f"{m['dt']:.3g}" if m["dt"] else "",
                      f"{m['wall_s']:.1f}" if m["wall_s"] is not None else "n/a",
                      f"{runs[name]['cpu_s']:.1f}" if name in runs else "n/a", m["status"],
-                     mm(m["onset_displacement"]), f"{m['force_imbalance_median']:.3f}",
+                     mm(m["onset_displacement"]), f"{m['force_imbalance_max_prepeak']:.3f}",
+                     f"{m['wave_over_strain_max_prepeak']:.3f}",
+                     "yes" if m["quasi_static_prepeak"] else "NO",
                      f"{m['kinetic_over_strain_max']:.2e}",
                      f"{runs[name]['load_average_1min_end']:.1f}" if name in runs else "n/a"])
     doc.table(["run", "particles", "seed's count", "dx [mm]", "steps", "dt [s]",
                f"wall [s] ({a.threads} threads)", "CPU [s]", "status", "first damage",
-               "median |Ft-Fb|/F", "max KE/SE", "load avg at end"], rows)
+               "max |Ft-Fb|/F pre-peak", "max wave KE/SE pre-peak", "quasi-static pre-peak",
+               "max KE/SE past 10 %", "load avg at end"], rows)
     if "example1" in metrics:
         w = metrics["example1"]["wall_s"]
         cpu = runs.get("example1", {}).get("cpu_s")
@@ -308,8 +311,14 @@ def main():
                                    "the wall time of an otherwise idle machine)" if cpu else "") +
               ": " + ("PASS" if w <= SPEED_TARGET_S else "FAIL")
               if w is not None else "Speed: example 1 wall time not measured (--skip-run).")
-    doc.p("Quasi-static check: |Ft - Fb| / max(|Ft|, |Fb|) (platen force balance) and kinetic over "
-          "strain energy, over the rows past 10 % of the final displacement.")
+    doc.p("Quasi-static check (../shared/REFERENCES.md section 9), on the rows from 10 % of the "
+          "force peak's displacement up to the peak: the platen force balance |Ft - Fb| / max(|Ft|, "
+          "|Fb|) and the wave kinetic energy over the strain energy, both at most "
+          f"{analysis.QS_FORCE:.2f} / {analysis.QS_ENERGY:.2f} for 'yes'. The wave kinetic energy is "
+          "that of v - v_hom, v_hom the platens' homogeneous compression field (the loading motion "
+          "itself is not a wave; lib/homogeneous_compression.hpp). Past the peak the specimen "
+          "breaks dynamically: the last column, the total kinetic over strain energy past 10 % of the "
+          "final displacement, shows it.")
 
     doc.h("Claims of the seed")
     claims = []

@@ -102,7 +102,12 @@ def curves(series, particles, path, title):
     axes[1].plot(u, series["damaged"] / max(particles, 1))
     axes[1].set_ylabel("damaged fraction [-]")
     se = np.maximum(series["strain_energy"], 1e-300)
-    axes[2].semilogy(u, np.maximum(series["kinetic_energy"] / se, 1e-12))
+    axes[2].semilogy(u, np.maximum(series["kinetic_energy"] / se, 1e-12), label="all motion")
+    if "wave_kinetic_energy" in series:
+        axes[2].semilogy(u, np.maximum(series["wave_kinetic_energy"] / se, 1e-12), "--",
+                         label="waves (v - v_hom)")
+    axes[2].axhline(0.05, color="k", ls=":", lw=1)
+    axes[2].legend(fontsize=8)
     axes[2].set_ylabel("kinetic / strain energy [-]")
     for ax in axes:
         ax.set_xlabel("platen displacement [mm]")

@@ -118,12 +118,12 @@ def main():
     us = np.linspace(0, 6e-5, 121)
     with open(os.path.join(a.dir, "series.csv"), "w") as f:
         f.write("step,time,dt,platen_displacement,force_top,force_bottom,kinetic_energy,"
-                "strain_energy,damaged,tensile_failures,shear_failures,min_pair_distance\n")
+                "strain_energy,wave_kinetic_energy,damaged,tensile_failures,shear_failures,min_pair_distance\n")
         for k, u in enumerate(us):
             F = E * u / H * W * (1.0 if u <= 5e-5 else max(0.2, 1 - (u - 5e-5) / 1.2e-5))
             dmg = int((np.isfinite(fail_at) & (fail_at <= u)).sum())
             se = 0.5 * F * u
-            f.write(f"{k * 100},{k * 1e-6},1e-8,{u!r},{F!r},{0.98 * F!r},{1e-4 * se!r},{se!r},"
+            f.write(f"{k * 100},{k * 1e-6},1e-8,{u!r},{F!r},{0.98 * F!r},{1e-4 * se!r},{se!r},{5e-5 * se!r},"
                     f"{dmg},{dmg},0,{DX}\n")
     with open(os.path.join(a.dir, "summary.json"), "w") as f:
         f.write('{"status": "ok", "particles": %d, "steps": 12000, "dt": 1e-8, '

@@ -67,7 +67,7 @@ TEST(CaseConfig, OverridesReplaceValuesAndNameThemselvesInErrors) {
 TEST(CaseConfig, DerivedEstimates) {
   const CaseConfig c = load_case(kExample1);
   const Derived d = estimate_derived(c, 11208);
-  const double c_p = std::sqrt(10e9 * 0.75 / (1.25 * 0.5 * 2400.0));  // plane-strain P wave
+  const double c_p = std::sqrt(5e9 * 0.75 / (1.25 * 0.5 * 2400.0));  // plane-strain P wave
   EXPECT_NEAR(d.wave_speed, c_p, 1e-9);
   EXPECT_NEAR(d.h, 1.2 * 0.05 / 75, 1e-15);
   EXPECT_NEAR(d.dt, 0.3 * d.h / c_p, 1e-18);
@@ -92,6 +92,8 @@ TEST(CaseConfig, ResolvedConfigReadsBackAsTheSameCase) {
   EXPECT_EQ(b.setup.numerics.plane, PlaneMode::Stress);
   EXPECT_EQ(b.setup.numerics.heat_g1, a.setup.numerics.heat_g1);
   EXPECT_TRUE(b.setup.loading.no_slip);
+  EXPECT_EQ(a.setup.loading.initial_velocity, InitialVelocity::Homogeneous);
+  EXPECT_EQ(b.setup.loading.initial_velocity, a.setup.loading.initial_velocity);
   EXPECT_EQ(b.setup.loading.displacement_per_step, a.setup.loading.displacement_per_step);
   EXPECT_EQ(b.output.frames, a.output.frames);
   EXPECT_EQ(b.output.fields.size(), vtu_field_names().size());

@@ -7,25 +7,14 @@
 #include <limits>
 #include <string>
 
+#include "block_setup.hpp"
 #include "simulation.hpp"
 
 using namespace sphrock;
 
 namespace {
 
-Setup block(int nx, int ny) {
-  Setup s;
-  s.dx = 1e-3;
-  s.material.E = 10e9;
-  s.material.nu = 0.25;
-  s.material.rho0 = 2500.0;
-  const double m = s.material.rho0 * s.dx * s.dx;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i)
-      s.particles.add(Vec2((i + 0.5) * s.dx, (j + 0.5) * s.dx), m, s.material.rho0, Kind::Real);
-  s.loading.platens = false;
-  return s;
-}
+using testing_support::block;
 
 std::size_t corner(const Simulation& sim) {
   std::size_t best = 0;

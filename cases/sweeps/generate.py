@@ -50,7 +50,7 @@ width = {width!r}
 angle = {angle!r}
 
 [material]
-youngs_modulus = 10.0e9
+youngs_modulus = 5.0e9
 poisson_ratio = 0.25
 density = 2400.0
 tensile_strength = 1.0e6
@@ -60,6 +60,7 @@ friction_angle = 40.0
 [loading]
 displacement_per_step = 5.0e-9   # per platen: total shortening 1e-8 m per step (the seed's)
 target_displacement = 6.0e-5
+initial_velocity = "homogeneous"   # starts moving with the platens (no start-up wave)
 
 [output]
 frames = [1.0e-5, 2.0e-5, 3.0e-5, 4.0e-5, 5.0e-5, 6.0e-5]
