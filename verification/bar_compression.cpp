@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <string>
 
+#include "bar_problem.hpp"
 #include "common.hpp"
 #include "results.hpp"
 #include "simulation.hpp"
@@ -25,28 +26,11 @@ namespace {
 
 void run_case(Results& res, PlaneMode plane, int nx, int ny) {
   const std::string tag = plane == PlaneMode::Stress ? "plane_stress" : "plane_strain";
-  Setup s = verify::rock_block(nx, ny);
-  s.numerics.plane = plane;
-  const double H = ny * s.dx, E = s.material.E, nu = s.material.nu;
-  const double M = plane == PlaneMode::Stress ? E : E / (1.0 - nu * nu);
-  const double cbar = std::sqrt(M / s.material.rho0);
-  const double transit = H / cbar;
-  const double delta = 1e-4 * H;
-  // Each platen: cosine ramp over 10 transits then constant speed until delta is reached.
-  s.loading.ramp_time = 10.0 * transit;
-  s.loading.velocity = 0.5 * delta / (10.0 * transit);
-  s.loading.target_displacement = delta;
-  const double omega1 = kPi * cbar / H;  // lowest symmetric axial mode
-  s.numerics.damping = omega1;
+  const verify::BarProblem bar = verify::bar_compression(nx, ny, 1e-3, plane);
+  const Setup& s = bar.setup;
+  const double H = bar.height, M = bar.modulus, nu = s.material.nu;
   Simulation sim(s);
-  long steps = 0;
-  while (!sim.finished()) {
-    sim.step();
-    ++steps;
-  }
-  const double hold = 15.0 * transit;
-  const double t_end = sim.report().time + hold;
-  while (sim.report().time < t_end) sim.step();
+  const long steps = verify::load_and_hold(sim, bar, 15.0);
   const StepReport& r = sim.report();
 
   const Particles& p = sim.particles();

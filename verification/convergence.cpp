@@ -6,15 +6,12 @@
 // Run:    build/verification/verify_convergence [--quick] [--out DIR]
 //   full:  bar at W/dx = 6, 8, 12, 16; plate at H/dx = 4, 5, 6, 8; quick: the two coarsest
 //          of each, corrected only, as a regression guard.
-// Set-ups follow the solver's own programs (verification/bar_compression.cpp and the
-// oscillating plate of issue 3; ../shared/REFERENCES.md sections 3 and 4), made resolution
-// parameters here:
-//   bar    W x H = 12 x 24 mm, E 10 GPa, nu 0.25, plane strain, frictionless platens shortening
-//          it by 1e-4 H over a 10-transit cosine ramp, held 30 transits with damping pi c / H;
+// Set-ups: those of the solver's own programs at any spacing (verification/bar_problem.hpp and
+// plate_problem.hpp; ../shared/REFERENCES.md sections 3 and 4):
+//   bar    W x H = 12 x 24 mm, plane strain, shortened by 1e-4 H, held 30 transits;
 //          error: |mean s_yy over the central half (|x - W/2| < W/4, |y - H/2| < H/4) - s_ref| /
 //          |s_ref|, s_ref = -E/(1 - nu^2) delta/H for the platens' actual shortening delta.
-//   plate  L = 0.2 m, H = 0.02 m, E 2 MPa, nu 0.3975, rho 1000, clamped over L/4 (u = 0),
-//          h = 1.3 dx, first-mode velocity V_f = 0.05 (lib/analytic.hpp OscillatingPlate);
+//   plate  Gray et al.'s plate with the cubic kernel (theirs and PySPH's), h = 1.3 dx;
 //          period = twice the first zero crossing of the tip's mean vertical displacement after
 //          t = 0 (it starts at zero displacement, moving with the mode);
 //          error: |T - T_thin| / T_thin, T_thin = 0.254 s. The thin-plate value ignores shear
@@ -31,6 +28,8 @@
 #include <vector>
 
 #include "analytic.hpp"
+#include "bar_problem.hpp"
+#include "plate_problem.hpp"
 #include "results.hpp"
 #include "simulation.hpp"
 
@@ -38,34 +37,15 @@ using namespace sphrock;
 
 namespace {
 
-Particles lattice(int nx, int ny, double dx, double rho, double x0, double y0) {
-  Particles p;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i)
-      p.add(Vec2(x0 + (i + 0.5) * dx, y0 + (j + 0.5) * dx), rho * dx * dx, rho, Kind::Real);
-  return p;
-}
+constexpr KernelKind kPlateKernel = KernelKind::Cubic;  // Gray et al.'s and PySPH's kernel
 
 double bar_error(int nx, bool corr, long& steps) {
-  const double W = 0.012, H = 0.024, dx = W / nx;
-  Setup s;
-  s.dx = dx;
-  s.material.E = 10e9;
-  s.material.nu = 0.25;
-  s.material.rho0 = 2500.0;
-  s.particles = lattice(nx, 2 * nx, dx, s.material.rho0, 0.0, 0.0);
-  s.numerics.plane = PlaneMode::Strain;
-  s.numerics.kernel_correction = corr;
-  const double E = s.material.E, nu = s.material.nu, M = E / (1 - nu * nu);
-  const double c = std::sqrt(M / s.material.rho0), transit = H / c, delta = 1e-4 * H;
-  s.loading.ramp_time = 10 * transit;
-  s.loading.velocity = 0.5 * delta / (10 * transit);
-  s.loading.target_displacement = delta;
-  s.numerics.damping = kPi * c / H;
-  Simulation sim(s);
-  while (!sim.finished()) sim.step();
-  const double t_end = sim.report().time + 30 * transit;
-  while (sim.report().time < t_end) sim.step();
+  const double W = 0.012;
+  verify::BarProblem bar = verify::bar_compression(nx, 2 * nx, W / nx, PlaneMode::Strain);
+  bar.setup.numerics.kernel_correction = corr;
+  const double H = bar.height;
+  Simulation sim(bar.setup);
+  verify::load_and_hold(sim, bar, 30.0);
   steps = sim.report().step;
   const Particles& p = sim.particles();
   double syy = 0;
@@ -75,49 +55,22 @@ double bar_error(int nx, bool corr, long& steps) {
     if (std::abs(x.x() - W / 2) < W / 4 && std::abs(x.y() - H / 2) < H / 4)
       syy += p.sigma[i](1, 1), ++n;
   }
-  const double ref = -analytic::bar_stress_from_shortening(sim.report().platen_displacement, H, E,
-                                                           nu, PlaneMode::Strain);
+  const Material& m = bar.setup.material;
+  const double ref = -analytic::bar_stress_from_shortening(sim.report().platen_displacement, H, m.E,
+                                                           m.nu, PlaneMode::Strain);
   return std::abs(syy / n - ref) / std::abs(ref);
 }
 
 double plate_period(int ny, bool corr, long& steps) {
   const analytic::OscillatingPlate op;
-  const double dx = op.H / ny;
-  Setup s;
-  s.dx = dx;
-  s.material.E = op.E;
-  s.material.nu = op.nu;
-  s.material.rho0 = op.rho;
-  const int nx = static_cast<int>(std::lround(1.25 * op.L / dx));
-  s.particles = lattice(nx, ny, dx, op.rho, -0.25 * op.L, -0.5 * op.H);
-  s.numerics.h_over_dx = 1.3;
-  s.numerics.kernel_correction = corr;
-  s.numerics.plane = PlaneMode::Strain;
-  s.loading.platens = false;
-  ImposedMotion clamp;
-  std::vector<Index> tip;
-  for (std::size_t i = 0; i < s.particles.size(); ++i) {
-    const double x = s.particles.x[i].x();
-    if (x < 0)
-      clamp.particles.push_back(static_cast<Index>(i));
-    else
-      s.particles.v[i] = Vec2(0.0, op.velocity(x));
-    if (x > op.L - dx) tip.push_back(static_cast<Index>(i));
-  }
-  clamp.displacement = [](const Vec2&, double) { return Vec2(0.0, 0.0); };
-  s.imposed.push_back(clamp);
-  Simulation sim(s);
+  const verify::PlateProblem pb = verify::oscillating_plate(op.H / ny, kPlateKernel, corr);
+  Simulation sim(pb.setup);
   // First zero crossing of the tip displacement after t = 0: about T/2 (T up to 1.6 T_thin).
   std::vector<double> z{0.0};
   double u_prev = 0.0, t_prev = 0.0;
   while (z.size() < 2 && sim.report().time < 0.8 * op.period()) {
     sim.step();
-    double u = 0;
-    for (Index si : tip) {
-      const std::size_t i = sim.current_index(si);
-      u += sim.particles().x[i].y() - sim.particles().x0[i].y();
-    }
-    const double t = sim.report().time;
+    const double u = verify::tip_deflection(sim, pb.tip), t = sim.report().time;
     if (sim.report().step > 1 && (u < 0) != (u_prev < 0) && u != u_prev)
       z.push_back(t_prev + (t - t_prev) * (-u_prev) / (u - u_prev));
     u_prev = u, t_prev = t;
@@ -201,7 +154,7 @@ int main(int argc, char** argv) {
     }
     if (quick) {
       // Guards of what the coarse runs reach (measured: bar error 4.7e-5 at W/dx = 8; plate
-      // period 0.352 s at H/dx = 5, 39 % above the thin-plate value: five rows are too few).
+      // period 0.329 s at H/dx = 5 (cubic), 30 % above the thin-plate value: too few rows).
       r.at_most("bar_" + label + "/error_finest", tb.error().back(), 5e-3, "-");
       r.relative("plate_" + label + "/period_finest", periods.back(), T_thin, 0.45, "s");
     }

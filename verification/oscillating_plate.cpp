@@ -1,9 +1,8 @@
 // Oscillating plate (Gray, Monaghan & Swift 2001; issue 3, item 3; ../shared/REFERENCES.md
-// section 4): a cantilever plate L = 0.2 m, H = 0.02 m (10 rows of particles at dx = 2 mm,
-// faces at y = -H/2 and H/2), E = 2 MPa, nu = 0.3975, rho = 1000 kg/m^3, clamped over L/4
-// (x in [-L/4, 0): real particles held at u = 0, a rigid clamp with its face at x = 0), set
-// moving with the first bending mode v_y(x) = V_f c0 f(x), V_f = 0.05, c0 = sqrt(K/rho);
-// h = 1.3 dx, artificial stress on (eps 0.3, n 4), viscosity alpha = beta = 1.
+// section 4): the set-up of plate_problem.hpp (a cantilever L = 0.2 m, H = 0.02 m, 10 rows of
+// particles at dx = 2 mm, clamped over L/4, moving with the first bending mode v_y(x) =
+// V_f c0 f(x), V_f = 0.05, c0 = sqrt(K/rho); h = 1.3 dx, artificial stress on (eps 0.3, n 4),
+// viscosity alpha = beta = 1).
 //
 // Run:   build/verification/verify_oscillating_plate [--quick] [--out DIR] [--periods P]
 //        [--kernel quintic|cubic]
@@ -32,7 +31,7 @@
 #include <vector>
 
 #include "common.hpp"
-#include "material.hpp"
+#include "plate_problem.hpp"
 #include "results.hpp"
 #include "simulation.hpp"
 
@@ -40,46 +39,12 @@ using namespace sphrock;
 
 namespace {
 
-constexpr double kL = 0.2, kH = 0.02, kT_thin = 0.254;
+constexpr double kT_thin = 0.254;
 
 void run_case(Results& res, KernelKind kernel, double dx, double periods, bool quick) {
   const std::string tag = kernel_name(kernel);
-  Setup s;
-  s.dx = dx;
-  s.material.E = 2e6;
-  s.material.nu = 0.3975;
-  s.material.rho0 = 1000.0;
-  const int nx = static_cast<int>(std::lround(1.25 * kL / dx)),
-            ny = static_cast<int>(std::lround(kH / dx));
-  s.particles = verify::lattice(nx, ny, dx, s.material.rho0, -0.25 * kL, -0.5 * kH);
-  s.numerics.kernel = kernel;
-  s.numerics.h_over_dx = 1.3;
-  s.numerics.plane = PlaneMode::Strain;
-  s.numerics.artificial_stress = true;
-  s.numerics.artificial_stress_eps = 0.3;
-  s.numerics.artificial_stress_n = 4.0;
-  s.loading.platens = false;
-  const double VF = 0.05;
-  const Elastic el = elastic_from(s.material);
-  const double c0 = bulk_sound_speed(el), k = 1.875 / kL, kl = 1.875;
-  const double M = std::sin(kl) + std::sinh(kl), N = std::cos(kl) + std::cosh(kl);
-  const double Q = 2.0 * (std::cos(kl) * std::sinh(kl) - std::sin(kl) * std::cosh(kl));
-  ImposedMotion clamp;
-  std::vector<Index> tip;
-  for (std::size_t i = 0; i < s.particles.size(); ++i) {
-    const double x = s.particles.x[i].x();
-    if (x < 0.0) {
-      clamp.particles.push_back(static_cast<Index>(i));
-    } else {
-      const double f =
-          (M * (std::cos(k * x) - std::cosh(k * x)) - N * (std::sin(k * x) - std::sinh(k * x))) / Q;
-      s.particles.v[i] = Vec2(0.0, VF * c0 * f);
-    }
-    if (x > kL - dx) tip.push_back(static_cast<Index>(i));
-  }
-  clamp.displacement = [](const Vec2&, double) { return Vec2(0.0, 0.0); };
-  s.imposed.push_back(clamp);
-  Simulation sim(s);
+  const verify::PlateProblem pb = verify::oscillating_plate(dx, kernel);
+  Simulation sim(pb.setup);
 
   std::vector<double> ts, uy;
   double dmin = 1e300, E0 = 0.0;
@@ -89,13 +54,9 @@ void run_case(Results& res, KernelKind kernel, double dx, double periods, bool q
     const StepReport& r = sim.report();
     if (r.step == 1) E0 = r.kinetic_energy + r.internal_energy;
     dmin = std::min(dmin, r.min_pair_distance);
-    double u = 0.0;
-    for (Index si : tip) {
-      const std::size_t i = sim.current_index(si);
-      u += sim.particles().x[i].y() - sim.particles().x0[i].y();
-    }
+    const double u = verify::tip_deflection(sim, pb.tip);
     ts.push_back(r.time);
-    uy.push_back(u / static_cast<double>(tip.size()));
+    uy.push_back(u);
   }
   const StepReport& r = sim.report();
   const std::vector<double> z = verify::zero_crossings(ts, uy);

@@ -1,0 +1,67 @@
+// The oscillating plate of Gray, Monaghan & Swift (2001) as a set-up at any spacing, shared by
+// verify_oscillating_plate and the period study of verify_convergence
+// (../shared/REFERENCES.md section 4; constants and the first-mode velocity from
+// lib/analytic.hpp OscillatingPlate): a cantilever L = 0.2 m, H = 0.02 m (faces at y = -H/2 and
+// H/2), E = 2 MPa, nu = 0.3975, rho = 1000 kg/m^3, clamped over L/4 (x in [-L/4, 0): real
+// particles held at u = 0, a rigid clamp with its face at x = 0), moving with the first bending
+// mode; h = 1.3 dx, plane strain, artificial stress on (eps 0.3, n 4, Gray et al.'s values).
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include "analytic.hpp"
+#include "common.hpp"
+#include "simulation.hpp"
+
+namespace sphrock::verify {
+
+struct PlateProblem {
+  Setup setup;
+  std::vector<Index> tip;  // Setup indices of the particles within dx of the free end
+};
+
+inline PlateProblem oscillating_plate(double dx, KernelKind kernel, bool correction = true) {
+  const analytic::OscillatingPlate op;
+  PlateProblem pb;
+  Setup& s = pb.setup;
+  s.dx = dx;
+  s.material.E = op.E;
+  s.material.nu = op.nu;
+  s.material.rho0 = op.rho;
+  const int nx = static_cast<int>(std::lround(1.25 * op.L / dx)),
+            ny = static_cast<int>(std::lround(op.H / dx));
+  s.particles = lattice(nx, ny, dx, op.rho, -0.25 * op.L, -0.5 * op.H);
+  s.numerics.kernel = kernel;
+  s.numerics.h_over_dx = 1.3;
+  s.numerics.kernel_correction = correction;
+  s.numerics.plane = PlaneMode::Strain;
+  s.numerics.artificial_stress = true;
+  s.numerics.artificial_stress_eps = 0.3;
+  s.numerics.artificial_stress_n = 4.0;
+  s.loading.platens = false;
+  ImposedMotion clamp;
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    const double x = s.particles.x[i].x();
+    if (x < 0.0)
+      clamp.particles.push_back(static_cast<Index>(i));
+    else
+      s.particles.v[i] = Vec2(0.0, op.velocity(x));
+    if (x > op.L - dx) pb.tip.push_back(static_cast<Index>(i));
+  }
+  clamp.displacement = [](const Vec2&, double) { return Vec2(0.0, 0.0); };
+  s.imposed.push_back(clamp);
+  return pb;
+}
+
+// Mean vertical displacement of the tip particles.
+inline double tip_deflection(const Simulation& sim, const std::vector<Index>& tip) {
+  double u = 0.0;
+  for (Index si : tip) {
+    const std::size_t i = sim.current_index(si);
+    u += sim.particles().x[i].y() - sim.particles().x0[i].y();
+  }
+  return u / static_cast<double>(tip.size());
+}
+
+}  // namespace sphrock::verify
