@@ -175,6 +175,11 @@ def analyse(build, run, outdir, name, title, crack_at=None):
     pre = (u >= 0.1 * u[k]) & (u <= u[k])
     m["wave_over_strain_max_prepeak"] = float(wke[pre].max()) if pre.any() else math.nan
     m["force_imbalance_max_prepeak"] = float(imb[pre].max()) if pre.any() else math.nan
+    # The same before the first failure (the elastic phase, from 10 % of its displacement).
+    dmg = np.nonzero(series["damaged"] > 0)[0]
+    u_d = u[dmg[0]] if len(dmg) else u[-1]
+    ela = (u >= 0.1 * u_d) & (u < u_d)
+    m["wave_over_strain_max_elastic"] = float(wke[ela].max()) if ela.any() else math.nan
     m["quasi_static_prepeak"] = bool(pre.any() and m["wave_over_strain_max_prepeak"] <= QS_ENERGY
                                      and m["force_imbalance_max_prepeak"] <= QS_FORCE)
 

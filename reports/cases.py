@@ -294,14 +294,15 @@ def main():
                      f"{m['dx'] * 1e3:.4f}", m["steps"], f"{m['dt']:.3g}" if m["dt"] else "",
                      f"{m['wall_s']:.1f}" if m["wall_s"] is not None else "n/a",
                      f"{runs[name]['cpu_s']:.1f}" if name in runs else "n/a", m["status"],
-                     mm(m["onset_displacement"]), f"{m['force_imbalance_max_prepeak']:.3f}",
+                     mm(m["onset_displacement"]), f"{m['wave_over_strain_max_elastic']:.3f}",
+                     f"{m['force_imbalance_max_prepeak']:.3f}",
                      f"{m['wave_over_strain_max_prepeak']:.3f}",
                      "yes" if m["quasi_static_prepeak"] else "NO",
                      f"{m['kinetic_over_strain_max']:.2e}",
                      f"{runs[name]['load_average_1min_end']:.1f}" if name in runs else "n/a"])
     doc.table(["run", "particles", "seed's count", "dx [mm]", "steps", "dt [s]",
                f"wall [s] ({a.threads} threads)", "CPU [s]", "status", "first damage",
-               "max |Ft-Fb|/F pre-peak", "max wave KE/SE pre-peak", "quasi-static pre-peak",
+               "max wave KE/SE before damage", "max |Ft-Fb|/F pre-peak", "max wave KE/SE pre-peak", "quasi-static pre-peak",
                "max KE/SE past 10 %", "load avg at end"], rows)
     if "example1" in metrics:
         w = metrics["example1"]["wall_s"]
@@ -318,7 +319,9 @@ def main():
           "that of v - v_hom, v_hom the platens' homogeneous compression field (the loading motion "
           "itself is not a wave; lib/homogeneous_compression.hpp). Past the peak the specimen "
           "breaks dynamically: the last column, the total kinetic over strain energy past 10 % of the "
-          "final displacement, shows it.")
+          "final displacement, shows it. The column 'before damage' is the wave energy ratio of the "
+          "elastic phase alone (10 % of the first failure's displacement up to it): near the peak "
+          "the cracks themselves grow dynamically and radiate waves.")
 
     doc.h("Claims of the seed")
     claims = []
