@@ -12,7 +12,9 @@
 //          tolerances just above what is reached there.
 //   Options for studies: --n N (a / dx = N + 1/2, one run), --lattice, --band-displacement-only,
 //          --band S, --free-size F, --ramp T, --relax T, --damping D, --alpha A, --beta B,
-//          --artificial-stress, --plain, --trace K (print the errors every K steps).
+//          --artificial-stress, --plain, --kernel NAME, --h-over-dx H, --exact-u-only (with --n:
+//          only the operator's surface error, kirsch_measure.hpp surface_operator_error), --trace K
+//          (print the errors every K steps).
 // What it does (verification/kirsch_problem.hpp): particles on rings about the hole, the exact
 // Kirsch displacement and stress imposed on an outer band one kernel support (+ one spacing)
 // wide outside r = 2.5 a, ramped over half a shear transit and held with velocity damping until
@@ -59,6 +61,8 @@ kirsch::Case case_from(int argc, char** argv) {
   if (has_flag(argc, argv, "--artificial-stress")) c.numerics.artificial_stress = true;
   c.numerics.alpha = flag(argc, argv, "--alpha", c.numerics.alpha);
   c.numerics.beta = flag(argc, argv, "--beta", c.numerics.beta);
+  if (const char* k = arg(argc, argv, "--kernel")) c.numerics.kernel = kernel_from_name(k);
+  c.numerics.h_over_dx = flag(argc, argv, "--h-over-dx", c.numerics.h_over_dx);
   return c;
 }
 
@@ -100,6 +104,15 @@ void record(Results& r, const kirsch::Case& c, const kirsch::Measured& m, bool j
       "exact there: " + std::to_string(m.side_wall_nearest_exact);
   r.info("roof_first_particle", m.roof_nearest, "p").note =
       "exact there: " + std::to_string(m.roof_nearest_exact);
+  r.info("side_wall_first_particle_exact_u", m.side_wall_nearest_kinematic, "p").note =
+      "the solver's corrected gradient of the exact displacement at that particle (no dynamics): "
+      "the free-surface error of the operator itself";
+  r.info("roof_first_particle_exact_u", m.roof_nearest_kinematic, "p").note =
+      "the same at the roof particle";
+  r.info("side_wall_hoop_fit_particles_2_6", m.side_wall_inner_fit, "p").note =
+      "the same extrapolation through particles 2 to 6 (free-surface row left out); diagnostic, "
+      "not the judged value";
+  r.info("roof_hoop_fit_particles_2_6", m.roof_inner_fit, "p").note = "diagnostic, as above";
   r.relative("side_wall_fit_of_exact", m.side_wall_fit_exact, -3.0, 1e-6, "p").note =
       "the extrapolation applied to the exact values (checks the fit itself)";
   r.relative("roof_fit_of_exact", m.roof_fit_exact, 1.0, 1e-6, "p");
@@ -128,6 +141,16 @@ int main(int argc, char** argv) {
   kirsch::Case c = case_from(argc, argv);
   int status = 0;
 
+  if (arg(argc, argv, "--n") && has_flag(argc, argv, "--exact-u-only")) {  // no run
+    c.n_edge = std::atoi(arg(argc, argv, "--n"));
+    c.numerics.kernel_correction = !has_flag(argc, argv, "--plain");
+    const auto e = kirsch::surface_operator_error(c);
+    std::printf(
+        "a/dx %.1f: corrected gradient of the exact displacement at the first particle: side wall "
+        "%.4f p (exact there %.4f, %+.2f %%), roof %.4f p (exact there %.4f, %+.2f %%)\n",
+        c.n_edge + 0.5, e[0], e[1], 100 * (e[0] / e[1] - 1), e[2], e[3], 100 * (e[2] / e[3] - 1));
+    return 0;
+  }
   if (arg(argc, argv, "--n")) {  // one study run
     c.n_edge = std::atoi(arg(argc, argv, "--n"));
     c.numerics.kernel_correction = !has_flag(argc, argv, "--plain");

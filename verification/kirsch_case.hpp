@@ -48,6 +48,11 @@ struct Case {
   double ramp_transits = 0.5;
   double relax_transits = 2.5;
   double damping_factor = 1.0;
+  // The hold goes on past relax_transits (up to relax_max_transits) until Ek/Es < static_ratio:
+  // a slow, overdamped creep (the cubic kernel at h = 1.8 dx: Ek/Es 1.3e-4 after 2.5 transits,
+  // falling about 2.4-fold per 250 steps, while the quintic is at 1e-6) then still ends static.
+  double static_ratio = 1e-5;
+  double relax_max_transits = 6.0;
   int trace_every = 0;  // print the errors every N steps (0: never)
   // The band imposes the exact displacement; with band_stress also the exact stress (written
   // into the band particles after every step), so that the band's own SPH stress (truncated

@@ -124,6 +124,16 @@ int main(int argc, char** argv) {
       "Peterson/Pilkey Ktg at d/W = " + std::to_string(dW);
   r.info("roof_over_gross", roof, "-").note =
       "no standard finite-width correction; infinite plate 1";
+  // Diagnostics of what limits the side-wall value (see verification/kirsch_problem.hpp): the
+  // free-surface row's stress carries the corrected gradient's one-sided O(h) error.
+  r.info("side_wall_first_particle_over_gross", -across.tt[0], "-").note =
+      "s_yy at the first particle (a + dx/2, 0) / gross stress";
+  r.info("side_wall_peak_fit_particles_2_6",
+         -0.5 * (kirsch::edge_value(across, false, 1) + kirsch::edge_value(across_l, false, 1)),
+         "-")
+      .note =
+      "the same extrapolation through particles 2 to 6 (free-surface row left out); "
+      "diagnostic, not the judged value";
   r.relative("force_top_over_bottom", rep.force_top / rep.force_bottom, 1.0, 0.01, "-");
   r.at_most("kinetic_over_strain_energy", rep.energy_ratio, 0.05, "-");
   r.info("gross_stress", sg, "Pa");

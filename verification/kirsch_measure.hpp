@@ -11,7 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "interactions.hpp"
+#include "kernels.hpp"
 #include "kirsch_case.hpp"
+#include "neighbors.hpp"
 
 namespace sphrock::kirsch {
 // What one run measured (stresses over p).
@@ -26,6 +29,11 @@ struct Measured {
   double side_wall_fit_exact = 0, roof_fit_exact = 0;         // the fit through exact values
   double side_wall_nearest = 0, side_wall_nearest_exact = 0;  // first particle, (a + dx/2, 0)
   double roof_nearest = 0, roof_nearest_exact = 0;
+  // The solver's corrected velocity-gradient operator applied to the exact displacement (no
+  // dynamics), hoop stress at the same first particles: the operator's own free-surface error.
+  double side_wall_nearest_kinematic = 0, roof_nearest_kinematic = 0;
+  // Edge values extrapolated through particles 2 to 6 (the free-surface row left out).
+  double side_wall_inner_fit = 0, roof_inner_fit = 0;
   double tensile_end = 0;  // r / a where s_tt changes sign on the load axis (top)
   double tensile_end_bottom = 0;
   double edge_rr_rms = 0, edge_rt_rms = 0, edge_tt_rms = 0;  // edge particles, error RMS / p
@@ -60,6 +68,7 @@ inline double sign_change(const std::vector<double>& r, const std::vector<double
 
 struct Profile {
   std::vector<double> r, tt, rr, rt, tt_ex, rr_ex, rt_ex;  // stresses over p
+  std::vector<std::size_t> index;                          // particle index
 };
 
 // Stresses along the ray from the centre in direction e (a lattice axis), |x0 - ray| < dx/4.
@@ -78,18 +87,57 @@ inline Profile ray(const Particles& P, std::size_t n, const analytic::Kirsch& k,
     const auto s = analytic::Kirsch::to_polar(P.sigma[i], th);
     const auto ex = k.stress_polar(r, th);
     pr.r.push_back(r / k.a);
+    pr.index.push_back(i);
     pr.tt.push_back(s.tt / p), pr.rr.push_back(s.rr / p), pr.rt.push_back(s.rt / p);
     pr.tt_ex.push_back(ex.tt / p), pr.rr_ex.push_back(ex.rr / p), pr.rt_ex.push_back(ex.rt / p);
   }
   return pr;
 }
 
-inline double edge_value(const Profile& pr, bool exact) {
-  const std::size_t n = std::min<std::size_t>(5, pr.r.size());
-  std::vector<double> r(pr.r.begin(), pr.r.begin() + n);
-  std::vector<double> v(exact ? pr.tt_ex.begin() : pr.tt.begin(),
+// The fit of kirsch_problem.hpp through the particles first .. first + 4 of the ray.
+inline double edge_value(const Profile& pr, bool exact, std::size_t first = 0) {
+  const std::size_t n = std::min<std::size_t>(first + 5, pr.r.size());
+  if (n < first + 3) return std::nan("");
+  std::vector<double> r(pr.r.begin() + first, pr.r.begin() + n);
+  std::vector<double> v(exact ? pr.tt_ex.begin() + first : pr.tt.begin() + first,
                         (exact ? pr.tt_ex.begin() : pr.tt.begin()) + n);
   return extrapolate(r, v, 1.0);
+}
+
+// Hoop stress / p that the solver's velocity-gradient pass (lib/interactions, the run's kernel,
+// h and correction) gives from the exact displacement field at the reference positions, at
+// particle i of the first n (strain = sym(grad u), in-plane Hooke).
+inline std::vector<double> kinematic_hoop(const Simulation& sim, const Case& c,
+                                          const std::vector<std::size_t>& which) {
+  const Particles& P = sim.particles();
+  const std::size_t n = sim.real_count();
+  const analytic::Kirsch k = exact_of(c);
+  const Numerics& nu = c.numerics;
+  std::vector<Vec2> x0(P.x0.begin(), P.x0.begin() + n), u(n);
+  for (std::size_t i = 0; i < n; ++i) u[i] = k.displacement(x0[i]);
+  PairParams pp;
+  pp.h = sim.h();
+  pp.support = kernel_support(nu.kernel) * pp.h;
+  pp.correction = nu.kernel_correction;
+  pp.correction_cap = nu.correction_cap;
+  NeighborList nl;
+  find_neighbors(x0, pp.support, nl);
+  std::vector<Mat2> L(n), Lc(n, Mat2::Identity());
+  std::vector<double> drho(n), divv(n), nearest(n);
+  PairInputs in;
+  in.x = x0.data(), in.v = u.data(), in.rho = P.rho.data(), in.m = P.m.data();
+  in.D = P.D.data(), in.e = P.e.data(), in.kind = P.kind.data(), in.Lc = Lc.data();
+  with_kernel_2d(nu.kernel, [&](auto kk) {
+    velocity_gradient<decltype(kk)>(in, nl, pp, n, L.data(), drho.data(), divv.data(),
+                                    nearest.data(), Lc.data());
+  });
+  std::vector<double> out;
+  for (std::size_t i : which) {
+    const Mat2 eps = 0.5 * (L[i] + L[i].transpose());
+    const Mat2 s = analytic::hooke_in_plane(eps, c.material.E, c.material.nu, nu.plane);
+    out.push_back(analytic::Kirsch::to_polar(s, analytic::Kirsch::theta_of(x0[i])).tt / c.p);
+  }
+  return out;
 }
 
 inline void write_profile(const std::string& path, const std::string& title, const Profile& pr) {
@@ -163,6 +211,13 @@ inline Measured measure(const Simulation& sim, const Case& c, const std::string&
   m.side_wall_nearest_exact = across.tt_ex.empty() ? std::nan("") : across.tt_ex[0];
   m.roof_nearest = axis.tt.empty() ? std::nan("") : axis.tt[0];
   m.roof_nearest_exact = axis.tt_ex.empty() ? std::nan("") : axis.tt_ex[0];
+  m.side_wall_inner_fit = 0.5 * (edge_value(across, false, 1) + edge_value(across_l, false, 1));
+  m.roof_inner_fit = 0.5 * (edge_value(axis, false, 1) + edge_value(axis_b, false, 1));
+  if (!across.index.empty() && !axis.index.empty()) {
+    const std::vector<double> kin = kinematic_hoop(sim, c, {across.index[0], axis.index[0]});
+    m.side_wall_nearest_kinematic = kin[0];
+    m.roof_nearest_kinematic = kin[1];
+  }
   m.tensile_end = sign_change(axis.r, axis.tt);
   m.tensile_end_bottom = sign_change(axis_b.r, axis_b.tt);
   if (!series_prefix.empty()) {
@@ -190,6 +245,17 @@ inline Measured measure(const Simulation& sim, const Case& c, const std::string&
         << e[6] << "\n";
   }
   return m;
+}
+
+// The operator's free-surface error alone, without a run: {side wall, roof} hoop stress / p
+// from kinematic_hoop at the first particle of the +x and +y rays, and the exact values there.
+inline std::array<double, 4> surface_operator_error(const Case& c) {
+  const Simulation sim(make_setup(c));
+  const analytic::Kirsch k = exact_of(c);
+  const Profile across = ray(sim.particles(), sim.real_count(), k, c.p, Vec2(1, 0), c.dx());
+  const Profile axis = ray(sim.particles(), sim.real_count(), k, c.p, Vec2(0, 1), c.dx());
+  const std::vector<double> kin = kinematic_hoop(sim, c, {across.index[0], axis.index[0]});
+  return {kin[0], across.tt_ex[0], kin[1], axis.tt_ex[0]};
 }
 
 }  // namespace sphrock::kirsch

@@ -15,10 +15,21 @@
 // stress is such a quadratic (s_tt = -p (1 + u/2 + 3u^2/2) across, p (3u^2 - u)/2 along the load
 // axis), so the extrapolation adds no error of its own; the same fit through the exact values is
 // recorded to show it.
+// What limits the hole-edge values: the free-surface row. The corrected gradient (exact for
+// linear fields) is one-sided there and carries an O(h |grad grad u|) error; applied to the
+// exact displacement (verify_kirsch --n N --exact-u-only; records *_first_particle_exact_u) it
+// gives the hoop stress of about one spacing further in: side wall 6.0 / 3.4 / 1.9 / 1.0 % low,
+// roof 11.6 / 6.6 / 3.6 / 1.9 % low at a/dx 8.5 / 18.5 / 36.5 / 72.5 (first order in dx). At
+// a/dx 18.5 the relaxed first particles read the same (-2.719 p against -2.727 p, 0.817 p
+// against 0.817 p): the relaxed displacement is right, the row's stress is the operator's.
+// The particles behind it are within 2 % of exact, and the fit through particles 2 to 6
+// (records *_fit_particles_2_6, diagnostic) gives -2.978 p and 1.016 p; the judged fit through
+// particles 1 to 5 gives the free-surface row the largest weight and amplifies its error.
 #pragma once
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -45,8 +56,14 @@ inline Measured run(const Case& c, const std::string& series_prefix = "") {
   const double L = c.outer_size();
   const double cs = analytic::s_wave_speed(c.material.E, c.material.nu, c.material.rho0);
   const double t_end = (c.ramp_transits + c.relax_transits) * 2 * L / cs;
+  const double t_max =
+      (c.ramp_transits + std::max(c.relax_transits, c.relax_max_transits)) * 2 * L / cs;
   long steps = 0;
-  while (sim.report().time < t_end) {
+  auto holding = [&]() {
+    const StepReport& r = sim.report();
+    return r.time < t_end || (r.energy_ratio > c.static_ratio && r.time < t_max);
+  };
+  while (holding()) {
     sim.step();
     ++steps;
     if (c.band_stress) {
