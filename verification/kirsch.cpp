@@ -12,9 +12,9 @@
 //          tolerances just above what is reached there.
 //   Options for studies: --n N (a / dx = N + 1/2, one run), --lattice, --band-displacement-only,
 //          --band S, --free-size F, --ramp T, --relax T, --damping D, --alpha A, --beta B,
-//          --artificial-stress, --plain, --kernel NAME, --h-over-dx H, --exact-u-only (with --n:
-//          only the operator's surface error, kirsch_measure.hpp surface_operator_error), --trace K
-//          (print the errors every K steps).
+//          --artificial-stress, --plain, --kernel NAME, --h-over-dx H, --correction-cap C,
+//          --exact-u-only (with --n: only the operator's surface error, kirsch_measure.hpp
+//          surface_operator_error), --trace K (print the errors every K steps).
 // What it does (verification/kirsch_problem.hpp): particles on rings about the hole, the exact
 // Kirsch displacement and stress imposed on an outer band one kernel support (+ one spacing)
 // wide outside r = 2.5 a, ramped over half a shear transit and held with velocity damping until
@@ -63,6 +63,7 @@ kirsch::Case case_from(int argc, char** argv) {
   c.numerics.beta = flag(argc, argv, "--beta", c.numerics.beta);
   if (const char* k = arg(argc, argv, "--kernel")) c.numerics.kernel = kernel_from_name(k);
   c.numerics.h_over_dx = flag(argc, argv, "--h-over-dx", c.numerics.h_over_dx);
+  c.numerics.correction_cap = flag(argc, argv, "--correction-cap", c.numerics.correction_cap);
   return c;
 }
 
@@ -147,8 +148,10 @@ int main(int argc, char** argv) {
     const auto e = kirsch::surface_operator_error(c);
     std::printf(
         "a/dx %.1f: corrected gradient of the exact displacement at the first particle: side wall "
-        "%.4f p (exact there %.4f, %+.2f %%), roof %.4f p (exact there %.4f, %+.2f %%)\n",
-        c.n_edge + 0.5, e[0], e[1], 100 * (e[0] / e[1] - 1), e[2], e[3], 100 * (e[2] / e[3] - 1));
+        "%.4f p (exact there %.4f, %+.2f %%), roof %.4f p (exact there %.4f, %+.2f %%); |Lc| "
+        "there %.3f, %.3f\n",
+        c.n_edge + 0.5, e[0], e[1], 100 * (e[0] / e[1] - 1), e[2], e[3], 100 * (e[2] / e[3] - 1),
+        e[4], e[5]);
     return 0;
   }
   if (arg(argc, argv, "--n")) {  // one study run

@@ -108,7 +108,8 @@ inline double edge_value(const Profile& pr, bool exact, std::size_t first = 0) {
 // h and correction) gives from the exact displacement field at the reference positions, at
 // particle i of the first n (strain = sym(grad u), in-plane Hooke).
 inline std::vector<double> kinematic_hoop(const Simulation& sim, const Case& c,
-                                          const std::vector<std::size_t>& which) {
+                                          const std::vector<std::size_t>& which,
+                                          std::vector<double>* lc_norm = nullptr) {
   const Particles& P = sim.particles();
   const std::size_t n = sim.real_count();
   const analytic::Kirsch k = exact_of(c);
@@ -136,6 +137,7 @@ inline std::vector<double> kinematic_hoop(const Simulation& sim, const Case& c,
     const Mat2 eps = 0.5 * (L[i] + L[i].transpose());
     const Mat2 s = analytic::hooke_in_plane(eps, c.material.E, c.material.nu, nu.plane);
     out.push_back(analytic::Kirsch::to_polar(s, analytic::Kirsch::theta_of(x0[i])).tt / c.p);
+    if (lc_norm) lc_norm->push_back(Lc[i].jacobiSvd().singularValues()(0));
   }
   return out;
 }
@@ -248,14 +250,16 @@ inline Measured measure(const Simulation& sim, const Case& c, const std::string&
 }
 
 // The operator's free-surface error alone, without a run: {side wall, roof} hoop stress / p
-// from kinematic_hoop at the first particle of the +x and +y rays, and the exact values there.
-inline std::array<double, 4> surface_operator_error(const Case& c) {
+// from kinematic_hoop at the first particle of the +x and +y rays, the exact values there, and
+// the spectral norms of the correction matrices there (capped at Numerics::correction_cap).
+inline std::array<double, 6> surface_operator_error(const Case& c) {
   const Simulation sim(make_setup(c));
   const analytic::Kirsch k = exact_of(c);
   const Profile across = ray(sim.particles(), sim.real_count(), k, c.p, Vec2(1, 0), c.dx());
   const Profile axis = ray(sim.particles(), sim.real_count(), k, c.p, Vec2(0, 1), c.dx());
-  const std::vector<double> kin = kinematic_hoop(sim, c, {across.index[0], axis.index[0]});
-  return {kin[0], across.tt_ex[0], kin[1], axis.tt_ex[0]};
+  std::vector<double> lc;
+  const std::vector<double> kin = kinematic_hoop(sim, c, {across.index[0], axis.index[0]}, &lc);
+  return {kin[0], across.tt_ex[0], kin[1], axis.tt_ex[0], lc[0], lc[1]};
 }
 
 }  // namespace sphrock::kirsch
