@@ -198,6 +198,31 @@ int main(int argc, char** argv) {
     }
     status |= r.write(argc, argv);
   }
+  // What limits the hole-edge values (kirsch_problem.hpp): the corrected gradient of the exact
+  // displacement at the free-surface row, no runs (about 1 s): its error must fall at first
+  // order with dx (an O(h) one-sided truncation, not an O(1) surface error).
+  {
+    kirsch::Case ck = c;
+    ck.numerics.kernel_correction = true;
+    ConvergenceTable ts("kirsch_surface_side", "dx/a", "first-row hoop error, side wall");
+    ConvergenceTable tr("kirsch_surface_roof", "dx/a", "first-row hoop error, roof");
+    Results rs(quick ? "kirsch_surface_operator_quick" : "kirsch_surface_operator");
+    for (int n : {8, 18, 36, 72}) {
+      ck.n_edge = n;
+      const auto e = kirsch::surface_operator_error(ck);
+      ts.add(1.0 / (n + 0.5), std::abs(e[0] / e[1] - 1));
+      tr.add(1.0 / (n + 0.5), std::abs(e[2] / e[3] - 1));
+      const std::string a = std::to_string(n) + ".5";
+      rs.info("side_wall_first_row_error_a_over_dx_" + a, e[0] / e[1] - 1, "-").note =
+          "corrected gradient of the exact displacement at (a + dx/2, 0), relative to exact there";
+      rs.info("roof_first_row_error_a_over_dx_" + a, e[2] / e[3] - 1, "-");
+    }
+    rs.at_least("side_wall_first_row_error_order", ts.fit().order, 0.8, "-").note =
+        "observed order over a/dx 8.5..72.5 (measured 0.84, roof 0.85); guards the diagnosis that "
+        "the free-surface row's error is first order";
+    rs.at_least("roof_first_row_error_order", tr.fit().order, 0.8, "-");
+    status |= rs.write(argc, argv);
+  }
   if (quick) return status;
 
   write_convergence_csv(dir + "/kirsch_convergence_series.csv",
