@@ -2,7 +2,7 @@
 // (../shared/REFERENCES.md section 2; lib/analytic.hpp), and the convergence of its stress error.
 //
 // Run:    build/verification/verify_kirsch [--quick] [--out DIR]
-//   full:  a / dx = 4.5, 6.5, 8.5, 12.5, 18.5 with and without kernel gradient correction
+//   full:  a / dx = 4.5, 6.5, 8.5, 12.5, 18.5, 24.5 with and without kernel gradient correction
 //          (h/dx fixed at the solver's default); targets judged at the finest (check
 //          kirsch_corrected, the solver's default numerics); kirsch_plain reports the same
 //          without correction; kirsch_convergence fits the observed order of the relative L2
@@ -166,7 +166,8 @@ int main(int argc, char** argv) {
     return r.write(argc, argv);
   }
 
-  const std::vector<int> ns = quick ? std::vector<int>{4, 6} : std::vector<int>{4, 6, 8, 12, 18};
+  const std::vector<int> ns =
+      quick ? std::vector<int>{4, 6} : std::vector<int>{4, 6, 8, 12, 18, 24};
   std::vector<ConvergenceTable> tables;
   for (bool corr : {true, false}) {
     if (quick && !corr) continue;
@@ -229,7 +230,7 @@ int main(int argc, char** argv) {
                         "Kirsch: relative L2 stress error against dx / a (h/dx fixed)", tables);
   Results conv("kirsch_convergence");
   const ConvergenceFit fc = tables[0].fit(), fp = tables[1].fit();
-  conv.meta("a_over_dx", "4.5 6.5 8.5 12.5 18.5");
+  conv.meta("a_over_dx", "4.5 6.5 8.5 12.5 18.5 24.5");
   conv.at_least("l2_order_corrected", fc.order, 1.0, "-").note =
       "GSL least-squares slope of log error against log dx, +- " + std::to_string(fc.order_stderr);
   conv.info("l2_order_corrected_stderr", fc.order_stderr, "-");
