@@ -75,6 +75,7 @@ void BM_ElasticStep(benchmark::State& state) {
   const int refine = static_cast<int>(state.range(0));
   Simulation sim(pysph_plate(refine));
   sim.step();  // first step: lists and reserves
+  const long builds0 = sim.report().neighbor_builds;
   for (auto _ : state) sim.step();
   const double n = static_cast<double>(sim.real_count());
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) *
@@ -82,6 +83,9 @@ void BM_ElasticStep(benchmark::State& state) {
   state.counters["particles"] = n;
   state.counters["bytes_per_particle"] = static_cast<double>(sim.bytes()) / n;
   state.counters["virtual"] = static_cast<double>(sim.report().virtual_particles);
+  state.counters["list_builds_per_step"] =
+      static_cast<double>(sim.report().neighbor_builds - builds0) /
+      static_cast<double>(state.iterations());
 }
 
 }  // namespace

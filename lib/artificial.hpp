@@ -25,12 +25,18 @@ namespace sphrock {
 
 // Monaghan viscosity Pi_ij, in the units of p / rho^2 (it enters as m_j Pi_ij grad W).
 // Inline: it is evaluated for every pair.
+// The same from the pair's v_ij.x_ij, 1 / (r_ij^2 + 0.01 h^2) and 1 / rhobar (the pair loops
+// share these reciprocals with the artificial heat).
+inline double monaghan_viscosity(double vx, double h, double cbar, double inv_den,
+                                 double inv_rhobar, double alpha, double beta) {
+  if (vx >= 0.0) return 0.0;  // separating (or sliding) pairs: no viscosity
+  const double mu = h * vx * inv_den;
+  return (-alpha * cbar * mu + beta * mu * mu) * inv_rhobar;
+}
 inline double monaghan_viscosity(const Vec2& xij, const Vec2& vij, double h, double cbar,
                                  double rhobar, double alpha, double beta) {
-  const double vx = vij.dot(xij);
-  if (vx >= 0.0) return 0.0;  // separating (or sliding) pairs: no viscosity
-  const double mu = h * vx / (xij.squaredNorm() + 0.01 * h * h);
-  return (-alpha * cbar * mu + beta * mu * mu) / rhobar;
+  return monaghan_viscosity(vij.dot(xij), h, cbar, 1.0 / (xij.squaredNorm() + 0.01 * h * h),
+                            1.0 / rhobar, alpha, beta);
 }
 
 // Artificial heat coefficient q_i [m^2/s].
@@ -39,11 +45,14 @@ double heat_coefficient(double h, double c, double div_v, double g1, double g2);
 // Gray et al. 2001 artificial stress tensor R_i [Pa/(kg/m^3)^2] of a particle.
 Mat2 artificial_stress(const Mat2& sigma, double rho, double eps);
 
-// f_ij^n with f_ij = W(r_ij)/W(dx); w_dx = W(dx) precomputed.
-inline double artificial_stress_factor(double w_ij, double w_dx, double n) {
-  const double f = w_ij / w_dx;
+// f_ij^n of the ratio f_ij = W(r_ij)/W(dx).
+inline double artificial_stress_factor(double f, double n) {
   if (n == 4.0) return (f * f) * (f * f);
   return std::pow(f, n);
+}
+// f_ij^n with f_ij = W(r_ij)/W(dx); w_dx = W(dx) precomputed.
+inline double artificial_stress_factor(double w_ij, double w_dx, double n) {
+  return artificial_stress_factor(w_ij / w_dx, n);
 }
 
 }  // namespace sphrock

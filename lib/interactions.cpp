@@ -22,6 +22,7 @@ void velocity_gradient(const PairInputs& in, const NeighborList& nl, const PairP
                        std::size_t n, Mat2* L, double* drho, double* divv, double* nearest,
                        Mat2* Lc) {
   const double rs2 = p.support * p.support;
+  const KernelAt<K> ker(p.h);
   // One pass: raw sums with the plain gradient g, then the correction applied once, as
   // sum V_j (v_j - v_i) (x) (Lc g) = (sum V_j (v_j - v_i) (x) g) Lc^T, and likewise for drho.
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
@@ -39,8 +40,8 @@ void velocity_gradient(const PairInputs& in, const NeighborList& nl, const PairP
       if (real_i && kj == Kind::Real && r2 < near2) near2 = r2;
       if (r2 >= rs2 || r2 == 0.0) continue;
       const double r = std::sqrt(r2);
-      const Vec2 g = (K::dWdr(r, p.h) / r) * xij;
-      const double Vj = in.m[j] / in.rho[j];
+      const Vec2 g = (ker.dWdr(r) / r) * xij;
+      const double Vj = in.V[j];
       const Vec2 vji = in.v[j] - vi;
       Li.noalias() += (Vj * vji) * g.transpose();
       B.noalias() -= (in.m[j] * g) * vji.transpose();               // drho = tr(Lc B)
@@ -75,6 +76,8 @@ void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairPar
                      std::size_t n, Vec2* a, double* de) {
   const double rs2 = p.support * p.support;
   const double eps_h2 = 0.01 * p.h * p.h;
+  const double inv_w_dx = 1.0 / p.w_dx;
+  const KernelAt<K> ker(p.h);
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     Vec2 ai = Vec2::Zero();
@@ -100,27 +103,32 @@ void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairPar
         continue;
       }
       const double r = std::sqrt(r2);
-      const double dw = K::dWdr(r, p.h);
-      const Vec2 g = (dw / r) * xij;
+      const Vec2 g = (ker.dWdr(r) / r) * xij;
       const Vec2 vij = vi - in.v[j];
       const double rhoj = in.rho[j];
       const double mj = in.m[j];
       const double w = p.damage_weight ? Di * in.D[j] : 1.0;
-      // Stress (variational, corrected when Lc != I): (Q_i + Q_j) / (rho_i rho_j), Q = sigma Lc.
-      ai += (w * mj * inv_rhoi / rhoj) * ((Qi + in.Q[j]) * g);
-      // Viscosity and artificial stress (Monaghan/Gray form, uncorrected gradient).
+      // Stress (variational, corrected when Lc != I): (Q_i + Q_j) / (rho_i rho_j), Q = sigma Lc;
+      // m_j / (rho_i rho_j) = V_j / rho_i.
+      ai += (w * in.V[j] * inv_rhoi) * ((Qi + in.Q[j]) * g);
+      // Viscosity and artificial stress (Monaghan/Gray form, uncorrected gradient); the
+      // viscosity and the heat share 1 / (r^2 + 0.01 h^2) and 1 / rhobar.
+      const double inv_den = 1.0 / (r2 + eps_h2);
+      const double inv_rhobar = 2.0 / (rhoi + rhoj);
       const double pi =
-          monaghan_viscosity(xij, vij, p.h, p.c, 0.5 * (rhoi + rhoj), p.alpha, p.beta);
+          monaghan_viscosity(vij.dot(xij), p.h, p.c, inv_den, inv_rhobar, p.alpha, p.beta);
       Vec2 t = -pi * g;
       if (p.art_stress) {
-        const double f = artificial_stress_factor(K::W(r, p.h), p.w_dx, p.art_n);
-        t += (w * f) * ((in.R[i] + in.R[j]) * g);
+        const Mat2 Rij = in.R[i] + in.R[j];  // zero unless i or j is in tension
+        if (Rij != Mat2::Zero()) {
+          const double f = artificial_stress_factor(ker.W(r) * inv_w_dx, p.art_n);
+          t += (w * f) * (Rij * g);
+        }
       }
       ai += mj * t;
       dei -= 0.5 * mj * vij.dot(t);
       if (p.heat && ki == Kind::Real) {
-        dei += mj * (qi + in.q[j]) * (ei - in.e[j]) * xij.dot(g) /
-               (0.5 * (rhoi + rhoj) * (r2 + eps_h2));
+        dei += mj * (qi + in.q[j]) * (ei - in.e[j]) * xij.dot(g) * inv_rhobar * inv_den;
       }
     }
     a[i] = ai;

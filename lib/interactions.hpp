@@ -56,6 +56,7 @@ struct PairInputs {
   const Vec2* v = nullptr;
   const double* rho = nullptr;
   const double* m = nullptr;
+  const double* V = nullptr;  // volumes m / rho (computed once per evaluation, as rho changes)
   const double* D = nullptr;
   const double* e = nullptr;
   const Kind* kind = nullptr;

@@ -107,6 +107,17 @@ struct WendlandC2 {
   static double dWdr(double r, double h) { return sigma(h) * dshape(r / h) / h; }
 };
 
+// Kernel K bound to one smoothing length, for pair loops: sigma(h), sigma(h)/h and 1/h are
+// computed once, so a pair costs no division. W and dWdr equal K::W(r, h) and K::dWdr(r, h) up
+// to round-off (tests/test_kernels.cpp).
+template <class K>
+struct KernelAt {
+  explicit KernelAt(double h) : inv_h(1.0 / h), cw(K::sigma(h)), cdw(K::sigma(h) / h) {}
+  double W(double r) const { return cw * K::shape(r * inv_h); }
+  double dWdr(double r) const { return cdw * K::dshape(r * inv_h); }
+  double inv_h, cw, cdw;
+};
+
 // The kernel a case chooses at run time; with_kernel() turns it into a template argument.
 enum class KernelKind { Quintic, Cubic, Wendland };
 

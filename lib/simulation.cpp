@@ -47,7 +47,7 @@ struct Simulation::Impl {
   long builds = 0, last_reorder = 0;
   // Work arrays (per particle, real first).
   std::vector<Mat2> L, Lc, Q, R, dsigma;
-  std::vector<double> drho, divv, qh, nearest, dszz, de;
+  std::vector<double> drho, divv, qh, nearest, dszz, de, vol;
   std::vector<Vec2> a;
   std::unique_ptr<Integrator> integ;
   StepReport rep;
@@ -150,7 +150,7 @@ struct Simulation::Impl {
   void reserve(std::size_t n) {
     p.for_each_field([n](const char*, auto& v) { v.reserve(n); });
     for (auto* v : {&L, &Lc, &Q, &R, &dsigma}) v->reserve(n);
-    for (auto* v : {&drho, &divv, &qh, &nearest, &dszz, &de}) v->reserve(n);
+    for (auto* v : {&drho, &divv, &qh, &nearest, &dszz, &de, &vol}) v->reserve(n);
     a.reserve(n);
     x_build.reserve(n);
   }
@@ -159,7 +159,7 @@ struct Simulation::Impl {
     const std::size_t n = p.size();
     if (n > a.capacity()) reserve(n + n / 4);
     for (auto* v : {&L, &Lc, &Q, &R, &dsigma}) v->resize(n, Mat2::Zero());
-    for (auto* v : {&drho, &divv, &qh, &nearest, &dszz, &de}) v->resize(n, 0.0);
+    for (auto* v : {&drho, &divv, &qh, &nearest, &dszz, &de, &vol}) v->resize(n, 0.0);
     a.resize(n, Vec2::Zero());
   }
 
@@ -190,6 +190,7 @@ struct Simulation::Impl {
   // Neighbour lists and correction matrices of the initial state (for the first time step).
   void initial_pass() {
     boundary_and_neighbors();
+    volumes();
     const PairInputs in = inputs();
     with_kernel_2d(setup.numerics.kernel, [&](auto k) {
       velocity_gradient<decltype(k)>(in, nl, pp, n_real, L.data(), drho.data(), divv.data(),
@@ -301,6 +302,7 @@ struct Simulation::Impl {
     in.v = p.v.data();
     in.rho = p.rho.data();
     in.m = p.m.data();
+    in.V = vol.data();
     in.D = p.D.data();
     in.e = p.e.data();
     in.kind = p.kind.data();
@@ -316,6 +318,7 @@ struct Simulation::Impl {
   void rates(double tt) {
     set_platens_at(tt);
     platens.regenerate(p, n_real);
+    volumes();
     const PairInputs in = inputs();
     const KernelKind kk = setup.numerics.kernel;
     with_kernel_2d(kk, [&](auto k) {
@@ -336,6 +339,12 @@ struct Simulation::Impl {
     });
     stress_power();
     body_terms();
+  }
+
+  // Particle volumes m / rho of the state now in the arrays (the pair loops read V_j).
+  void volumes() {
+    const std::size_t n = p.size();
+    for (std::size_t i = 0; i < n; ++i) vol[i] = p.m[i] / p.rho[i];
   }
 
   void stress_rates() {
@@ -535,7 +544,7 @@ std::size_t Simulation::bytes() const {
   b += (m.L.capacity() + m.Lc.capacity() + m.Q.capacity() + m.R.capacity() + m.dsigma.capacity()) *
        sizeof(Mat2);
   b += (m.drho.capacity() + m.divv.capacity() + m.qh.capacity() + m.nearest.capacity() +
-        m.dszz.capacity() + m.de.capacity()) *
+        m.dszz.capacity() + m.de.capacity() + m.vol.capacity()) *
        sizeof(double);
   b += (m.a.capacity() + m.x_build.capacity()) * sizeof(Vec2);
   b += (m.id.capacity() + m.where.capacity()) * sizeof(Index) + m.fixed.capacity();

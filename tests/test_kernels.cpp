@@ -114,6 +114,24 @@ TEST(Kernels, CompactSupportAndMonotone) {
   expect_compact_support<WendlandC2<2>>();
 }
 
+template <class K>
+void expect_bound_kernel_matches() {
+  for (double h : {1.3e-3, 0.37}) {
+    const KernelAt<K> k(h);
+    for (double q = 0.01; q < K::support + 0.2; q += 0.0137) {
+      const double r = q * h;
+      EXPECT_NEAR(k.W(r), K::W(r, h), 1e-14 * K::W(0.0, h)) << K::name << " q " << q;
+      EXPECT_NEAR(k.dWdr(r), K::dWdr(r, h), 1e-14 * K::W(0.0, h) / h) << K::name << " q " << q;
+    }
+  }
+}
+
+TEST(Kernels, BoundKernelMatchesStaticForm) {
+  expect_bound_kernel_matches<QuinticSpline<2>>();
+  expect_bound_kernel_matches<CubicSpline<2>>();
+  expect_bound_kernel_matches<WendlandC2<2>>();
+}
+
 TEST(Kernels, NamesRoundTrip) {
   for (auto k : {KernelKind::Quintic, KernelKind::Cubic, KernelKind::Wendland})
     EXPECT_EQ(kernel_from_name(kernel_name(k)), k);
