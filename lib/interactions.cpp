@@ -20,7 +20,7 @@ constexpr std::size_t kParallelMin = 4096;  // below this, threads cost more tha
 template <class K>
 void velocity_gradient(const PairInputs& in, const NeighborList& nl, const PairParams& p,
                        std::size_t n, Mat2* L, double* drho, double* divv, double* nearest,
-                       Mat2* Lc) {
+                       Mat2* Lc, double* dwr) {
   const double rs2 = p.support * p.support;
   const KernelAt<K> ker(p.h);
   // One pass: raw sums with the plain gradient g, then the correction applied once, as
@@ -31,16 +31,19 @@ void velocity_gradient(const PairInputs& in, const NeighborList& nl, const PairP
     double near2 = std::numeric_limits<double>::infinity();
     const Vec2 xi = in.x[i], vi = in.v[i];
     const bool real_i = in.kind[i] == Kind::Real;
-    for (const Index* jp = nl.begin(i); jp != nl.end(i); ++jp) {
-      const Index j = *jp;
+    for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
+      const Index j = nl.j[k];
       const Kind kj = in.kind[j];
+      if (dwr) dwr[k] = 0.0;
       if (!stress_carrier(kj)) continue;
       const Vec2 xij = xi - in.x[j];
       const double r2 = xij.squaredNorm();
       if (real_i && kj == Kind::Real && r2 < near2) near2 = r2;
       if (r2 >= rs2 || r2 == 0.0) continue;
       const double r = std::sqrt(r2);
-      const Vec2 g = (ker.dWdr(r) / r) * xij;
+      const double dw_r = ker.dWdr(r) / r;
+      if (dwr) dwr[k] = dw_r;
+      const Vec2 g = dw_r * xij;
       const double Vj = in.V[j];
       const Vec2 vji = in.v[j] - vi;
       Li.noalias() += (Vj * vji) * g.transpose();
@@ -73,7 +76,7 @@ void velocity_gradient(const PairInputs& in, const NeighborList& nl, const PairP
 
 template <class K>
 void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairParams& p,
-                     std::size_t n, Vec2* a, double* de) {
+                     std::size_t n, Vec2* a, double* de, const double* dwr, std::size_t n_dwr) {
   const double rs2 = p.support * p.support;
   const double eps_h2 = 0.01 * p.h * p.h;
   const double inv_w_dx = 1.0 / p.w_dx;
@@ -88,22 +91,34 @@ void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairPar
     const Mat2 Qi = in.Q[i];
     const double inv_rhoi = 1.0 / rhoi;
     const double qi = p.heat ? in.q[i] : 0.0;
-    for (const Index* jp = nl.begin(i); jp != nl.end(i); ++jp) {
-      const Index j = *jp;
+    const bool cached = dwr && i < n_dwr;
+    for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
+      const Index j = nl.j[k];
       const Kind kj = in.kind[j];
-      const Vec2 xij = xi - in.x[j];
-      const double r2 = xij.squaredNorm();
-      if (r2 >= rs2 || r2 == 0.0) continue;
       if (ki == Kind::BoundaryI || kj == Kind::BoundaryI) {
-        // Type I platen particles act only by repulsion, and only on real particles.
+        // Type I platen particles act only by repulsion, and only on real particles (r0 is
+        // below the support, and repulsion() is zero beyond r0).
+        const Vec2 xij = xi - in.x[j];
         if (ki == Kind::Real && kj == Kind::BoundaryI)
           ai += repulsion(xij, p.rep_r0, p.rep_D);
         else if (ki == Kind::BoundaryI && kj == Kind::Real)
           ai += (in.m[j] / in.m[i]) * repulsion(xij, p.rep_r0, p.rep_D);
         continue;
       }
-      const double r = std::sqrt(r2);
-      const Vec2 g = (ker.dWdr(r) / r) * xij;
+      // dW/dr / r of the pair: from pass A (0 outside the support, where the pair adds nothing)
+      // or evaluated here for particles pass A did not visit.
+      double dw_r, r = -1.0;
+      const Vec2 xij = xi - in.x[j];
+      const double r2 = xij.squaredNorm();
+      if (cached) {
+        dw_r = dwr[k];
+        if (dw_r == 0.0) continue;
+      } else {
+        if (r2 >= rs2 || r2 == 0.0) continue;
+        r = std::sqrt(r2);
+        dw_r = ker.dWdr(r) / r;
+      }
+      const Vec2 g = dw_r * xij;
       const Vec2 vij = vi - in.v[j];
       const double rhoj = in.rho[j];
       const double mj = in.m[j];
@@ -121,6 +136,7 @@ void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairPar
       if (p.art_stress) {
         const Mat2 Rij = in.R[i] + in.R[j];  // zero unless i or j is in tension
         if (Rij != Mat2::Zero()) {
+          if (r < 0.0) r = std::sqrt(r2);
           const double f = artificial_stress_factor(ker.W(r) * inv_w_dx, p.art_n);
           t += (w * f) * (Rij * g);
         }
@@ -138,9 +154,10 @@ void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairPar
 
 #define SPHROCK_INSTANTIATE(K)                                                                  \
   template void velocity_gradient<K>(const PairInputs&, const NeighborList&, const PairParams&, \
-                                     std::size_t, Mat2*, double*, double*, double*, Mat2*);     \
+                                     std::size_t, Mat2*, double*, double*, double*, Mat2*,      \
+                                     double*);                                                  \
   template void momentum_energy<K>(const PairInputs&, const NeighborList&, const PairParams&,   \
-                                   std::size_t, Vec2*, double*);
+                                   std::size_t, Vec2*, double*, const double*, std::size_t);
 SPHROCK_INSTANTIATE(QuinticSpline<2>)
 SPHROCK_INSTANTIATE(CubicSpline<2>)
 SPHROCK_INSTANTIATE(WendlandC2<2>)
