@@ -224,13 +224,19 @@ struct Simulation::Impl {
   }
 
   // Regenerates the virtual particles; rebuilds (and every reorder_every steps re-sorts) the
-  // neighbour lists when a particle has moved more than a quarter of the skin since the build.
+  // neighbour lists when a particle has moved more than half the skin since the build. Lists
+  // hold the pairs closer than support + skin at the build, so while no particle (real or
+  // virtual) has moved half the skin, no pair outside them is within the support. The virtual
+  // particles are in the check: their motion includes twice the platens' (mirrors) or the
+  // platens' own (type I), so the platens have moved less than half the skin too, and a real
+  // particle left out of the mirrored set (beyond support + skin of the plane at the build) is
+  // still beyond the support of it (tests/test_solver.cpp: ReusedNeighbourLists...).
   void boundary_and_neighbors() {
     set_platens_at(t);
     platens.regenerate(p, n_real);
     bool rebuild = x_build.size() != p.size();
     if (!rebuild) {
-      const double lim2 = 0.0625 * skin * skin;
+      const double lim2 = 0.25 * skin * skin;
       for (std::size_t i = 0; i < p.size() && !rebuild; ++i)
         rebuild = (p.x[i] - x_build[i]).squaredNorm() > lim2;
     }
