@@ -123,8 +123,10 @@ struct Simulation::Impl {
     platens.init(p, n_real, setup.dx, ld, setup.material.rho0);
     init_strength();
     integ = make_integrator(nu.integrator);
-    // Room for the virtual particles so that the step never reallocates.
-    reserve(n_real + n_real / 2 + 1024);
+    // Room for the virtual particles of the initial selection and a quarter more, so that the
+    // step rarely reallocates (boundary_and_neighbors grows it when a selection needs more).
+    platens.select(p, n_real, support + skin);
+    reserve(n_real + platens.count() + platens.count() / 4 + 16);
     initial_pass();
 
     const double lim = stable_dt();
@@ -158,7 +160,7 @@ struct Simulation::Impl {
 
   void size_work() {
     const std::size_t n = p.size();
-    if (n > a.capacity()) reserve(n + n / 4);
+    if (n > a.capacity()) reserve(n + (n - n_real) / 4 + 16);
     for (auto* v : {&L, &Lc, &Q, &R, &dsigma}) v->resize(n, Mat2::Zero());
     for (auto* v : {&drho, &divv, &qh, &nearest, &dszz, &de, &vol}) v->resize(n, 0.0);
     a.resize(n, Vec2::Zero());
@@ -244,6 +246,8 @@ struct Simulation::Impl {
     const int every = setup.numerics.reorder_every;
     if (every > 0 && (builds == 0 || nstep - last_reorder >= every)) reorder();
     platens.select(p, n_real, support + skin);
+    const std::size_t n_all = n_real + platens.count();
+    if (n_all > a.capacity()) reserve(n_all + platens.count() / 4 + 16);
     platens.regenerate(p, n_real);
     cells.build(p.x, support + skin);
     cells.neighbors(p.x, nl);
