@@ -14,7 +14,7 @@ namespace {
 inline bool stress_carrier(Kind k) {
   return k != Kind::BoundaryI;
 }
-constexpr std::size_t kParallelMin = 4096;  // below this, threads cost more than they save
+constexpr std::size_t kParallelMin = 512;  // below this, threads cost more than they save
 }  // namespace
 
 template <class K>
