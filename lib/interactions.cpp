@@ -20,8 +20,9 @@ constexpr std::size_t kParallelMin = 512;  // below this, threads cost more than
 template <class K>
 void velocity_gradient(const PairInputs& in, const NeighborList& nl, const PairParams& p,
                        std::size_t n, Mat2* L, double* drho, double* divv, double* nearest,
-                       Mat2* Lc, double* dwr) {
+                       Mat2* Lc, PairKernel* pk) {
   const double rs2 = p.support * p.support;
+  const double inv_w_dx = 1.0 / p.w_dx;
   const KernelAt<K> ker(p.h);
   // One pass: raw sums with the plain gradient g, then the correction applied once, as
   // sum V_j (v_j - v_i) (x) (Lc g) = (sum V_j (v_j - v_i) (x) g) Lc^T, and likewise for drho.
@@ -34,7 +35,7 @@ void velocity_gradient(const PairInputs& in, const NeighborList& nl, const PairP
     for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
       const Index j = nl.j[k];
       const Kind kj = in.kind[j];
-      if (dwr) dwr[k] = 0.0;
+      if (pk) pk[k] = PairKernel{};
       if (!stress_carrier(kj)) continue;
       const Vec2 xij = xi - in.x[j];
       const double r2 = xij.squaredNorm();
@@ -42,7 +43,10 @@ void velocity_gradient(const PairInputs& in, const NeighborList& nl, const PairP
       if (r2 >= rs2 || r2 == 0.0) continue;
       const double r = std::sqrt(r2);
       const double dw_r = ker.dWdr(r) / r;
-      if (dwr) dwr[k] = dw_r;
+      if (pk) {
+        pk[k].dw_r = dw_r;
+        if (p.art_stress) pk[k].fn = artificial_stress_factor(ker.W(r) * inv_w_dx, p.art_n);
+      }
       const Vec2 g = dw_r * xij;
       const double Vj = in.V[j];
       const Vec2 vji = in.v[j] - vi;
@@ -76,7 +80,7 @@ void velocity_gradient(const PairInputs& in, const NeighborList& nl, const PairP
 
 template <class K>
 void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairParams& p,
-                     std::size_t n, Vec2* a, double* de, const double* dwr, std::size_t n_dwr) {
+                     std::size_t n, Vec2* a, double* de, const PairKernel* pk, std::size_t n_pk) {
   const double rs2 = p.support * p.support;
   const double eps_h2 = 0.01 * p.h * p.h;
   const double inv_w_dx = 1.0 / p.w_dx;
@@ -91,7 +95,7 @@ void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairPar
     const Mat2 Qi = in.Q[i];
     const double inv_rhoi = 1.0 / rhoi;
     const double qi = p.heat ? in.q[i] : 0.0;
-    const bool cached = dwr && i < n_dwr;
+    const bool cached = pk && i < n_pk;
     for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
       const Index j = nl.j[k];
       const Kind kj = in.kind[j];
@@ -105,18 +109,20 @@ void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairPar
           ai += (in.m[j] / in.m[i]) * repulsion(xij, p.rep_r0, p.rep_D);
         continue;
       }
-      // dW/dr / r of the pair: from pass A (0 outside the support, where the pair adds nothing)
-      // or evaluated here for particles pass A did not visit.
-      double dw_r, r = -1.0;
+      // dW/dr / r and f^n of the pair: from pass A (0 outside the support, where the pair adds
+      // nothing) or evaluated here for particles pass A did not visit.
+      double dw_r, fn = -1.0;
       const Vec2 xij = xi - in.x[j];
       const double r2 = xij.squaredNorm();
       if (cached) {
-        dw_r = dwr[k];
+        dw_r = pk[k].dw_r;
         if (dw_r == 0.0) continue;
+        fn = pk[k].fn;
       } else {
         if (r2 >= rs2 || r2 == 0.0) continue;
-        r = std::sqrt(r2);
+        const double r = std::sqrt(r2);
         dw_r = ker.dWdr(r) / r;
+        if (p.art_stress) fn = artificial_stress_factor(ker.W(r) * inv_w_dx, p.art_n);
       }
       const Vec2 g = dw_r * xij;
       const Vec2 vij = vi - in.v[j];
@@ -136,9 +142,7 @@ void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairPar
       if (p.art_stress) {
         const Mat2 Rij = in.R[i] + in.R[j];  // zero unless i or j is in tension
         if (Rij != Mat2::Zero()) {
-          if (r < 0.0) r = std::sqrt(r2);
-          const double f = artificial_stress_factor(ker.W(r) * inv_w_dx, p.art_n);
-          t += (w * f) * (Rij * g);
+          t += (w * fn) * (Rij * g);
         }
       }
       ai += mj * t;
@@ -155,9 +159,9 @@ void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairPar
 #define SPHROCK_INSTANTIATE(K)                                                                  \
   template void velocity_gradient<K>(const PairInputs&, const NeighborList&, const PairParams&, \
                                      std::size_t, Mat2*, double*, double*, double*, Mat2*,      \
-                                     double*);                                                  \
+                                     PairKernel*);                                              \
   template void momentum_energy<K>(const PairInputs&, const NeighborList&, const PairParams&,   \
-                                   std::size_t, Vec2*, double*, const double*, std::size_t);
+                                   std::size_t, Vec2*, double*, const PairKernel*, std::size_t);
 SPHROCK_INSTANTIATE(QuinticSpline<2>)
 SPHROCK_INSTANTIATE(CubicSpline<2>)
 SPHROCK_INSTANTIATE(WendlandC2<2>)

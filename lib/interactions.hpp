@@ -66,21 +66,26 @@ struct PairInputs {
   const double* q = nullptr;  // artificial heat coefficients (pass B, when on)
 };
 
+// What pass A leaves for pass B per list entry (same positions): dW/dr / r and the artificial
+// stress factor f^n (when on); both 0 outside the support, at r = 0 or with a type I particle.
+struct PairKernel {
+  double dw_r = 0.0, fn = 0.0;
+};
+
 // Pass A for i < n (with the correction matrices Lc_i when on); real-real pairs only enter
-// `nearest` (distance to the nearest real neighbour). When dwr is given (one double per list
-// entry, nl.pairs()), it receives dW/dr / r of every entry of i < n: 0 for entries outside the
-// support, at r = 0 or with a type I particle (which pass B then handles by repulsion alone).
+// `nearest` (distance to the nearest real neighbour). When pk is given (one per list entry,
+// nl.pairs()), it receives the PairKernel of every entry of i < n.
 template <class K>
 void velocity_gradient(const PairInputs& in, const NeighborList& nl, const PairParams& p,
                        std::size_t n, Mat2* L, double* drho, double* divv, double* nearest,
-                       Mat2* Lc, double* dwr = nullptr);
+                       Mat2* Lc, PairKernel* pk = nullptr);
 
 // Pass B for i < n (all particles whose force is wanted: real ones and the platens' virtual ones).
-// dwr: pass A's per-entry dW/dr / r at the same positions, valid for i < n_dwr (the kernel
-// and the square root are then not evaluated again; the same values, bit for bit).
+// pk: pass A's PairKernel per entry at the same positions, valid for i < n_pk (the kernel and
+// the square root are then not evaluated again; the same values, bit for bit).
 template <class K>
 void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairParams& p,
-                     std::size_t n, Vec2* a, double* de, const double* dwr = nullptr,
-                     std::size_t n_dwr = 0);
+                     std::size_t n, Vec2* a, double* de, const PairKernel* pk = nullptr,
+                     std::size_t n_pk = 0);
 
 }  // namespace sphrock

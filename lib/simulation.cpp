@@ -49,7 +49,7 @@ struct Simulation::Impl {
   std::vector<Mat2> L, Lc, Q, R, dsigma;
   std::vector<double> drho, divv, qh, nearest, dszz, de, vol;
   std::vector<Vec2> a;
-  std::vector<double> dwr;  // pass A's dW/dr / r per list entry, reused by pass B
+  std::vector<PairKernel> pk;  // pass A's kernel values per list entry, reused by pass B
   std::unique_ptr<Integrator> integ;
   StepReport rep;
   double t = 0.0, dt_cur = 0.0;
@@ -164,7 +164,7 @@ struct Simulation::Impl {
     for (auto* v : {&L, &Lc, &Q, &R, &dsigma}) v->resize(n, Mat2::Zero());
     for (auto* v : {&drho, &divv, &qh, &nearest, &dszz, &de, &vol}) v->resize(n, 0.0);
     a.resize(n, Vec2::Zero());
-    dwr.resize(nl.pairs());
+    pk.resize(nl.pairs());
   }
 
   double vmax() const {
@@ -336,7 +336,7 @@ struct Simulation::Impl {
     with_kernel_2d(kk, [&](auto k) {
       using K = decltype(k);
       velocity_gradient<K>(in, nl, pp, n_real, L.data(), drho.data(), divv.data(), nearest.data(),
-                           Lc.data(), dwr.data());
+                           Lc.data(), pk.data());
     });
     update_lc_max();
     platens.for_each_mirror([&](std::size_t g, Index src) {
@@ -347,7 +347,7 @@ struct Simulation::Impl {
     stress_rates();
     pair_stress_terms();
     with_kernel_2d(kk, [&](auto k) {
-      momentum_energy<decltype(k)>(in, nl, pp, p.size(), a.data(), de.data(), dwr.data(), n_real);
+      momentum_energy<decltype(k)>(in, nl, pp, p.size(), a.data(), de.data(), pk.data(), n_real);
     });
     stress_power();
     body_terms();
@@ -558,7 +558,8 @@ std::size_t Simulation::bytes() const {
   b += (m.drho.capacity() + m.divv.capacity() + m.qh.capacity() + m.nearest.capacity() +
         m.dszz.capacity() + m.de.capacity() + m.vol.capacity()) *
        sizeof(double);
-  b += (m.a.capacity() + m.x_build.capacity()) * sizeof(Vec2) + m.dwr.capacity() * sizeof(double);
+  b +=
+      (m.a.capacity() + m.x_build.capacity()) * sizeof(Vec2) + m.pk.capacity() * sizeof(PairKernel);
   b += (m.id.capacity() + m.where.capacity()) * sizeof(Index) + m.fixed.capacity();
   // The integrator's half-step copies: v (2), rho, sigma (4), sigma_zz, e per real particle.
   b += m.n_real * 9 * sizeof(double);
