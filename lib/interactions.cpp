@@ -14,7 +14,7 @@ namespace {
 inline bool stress_carrier(Kind k) {
   return k != Kind::BoundaryI;
 }
-constexpr std::size_t kParallelMin = 512;  // below this, threads cost more than they save
+constexpr std::size_t kParallelMin = 4096;  // below this, threads cost more than they save
 }  // namespace
 
 template <class K>
@@ -63,8 +63,8 @@ void velocity_gradient(const PairInputs& in, const NeighborList& nl, const PairP
         // Cap the spectral norm (corners of free surfaces reach about 4): the time step scales
         // with it (simulation.cpp), and the few capped particles keep most of the correction.
         const double f2 = C.squaredNorm(), dc = C(0, 0) * C(1, 1) - C(0, 1) * C(1, 0);
-        const double s1 = std::sqrt(0.5 * (f2 + std::sqrt(std::max(0.0, f2 * f2 - 4 * dc * dc))));
-        if (s1 > p.correction_cap) C *= p.correction_cap / s1;
+        const double s1sq = 0.5 * (f2 + std::sqrt(std::max(0.0, f2 * f2 - 4 * dc * dc)));
+        if (s1sq > p.correction_cap * p.correction_cap) C *= p.correction_cap / std::sqrt(s1sq);
       }
       Lc[i] = C;
       Li = Li * C.transpose();

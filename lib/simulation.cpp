@@ -180,15 +180,14 @@ struct Simulation::Impl {
 
   // Largest spectral norm of the correction matrices of the real particles (1 without).
   void update_lc_max() {
-    double m = 1.0;
+    double m = 1.0;  // squared spectral norms
     if (pp.correction)
       for (std::size_t i = 0; i < n_real; ++i) {
         const Mat2& A = Lc[i];
         const double f2 = A.squaredNorm(), det = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
-        const double s2 = 0.5 * (f2 + std::sqrt(std::max(0.0, f2 * f2 - 4.0 * det * det)));
-        m = std::max(m, std::sqrt(s2));
+        m = std::max(m, 0.5 * (f2 + std::sqrt(std::max(0.0, f2 * f2 - 4.0 * det * det))));
       }
-    lc_max = m;
+    lc_max = std::sqrt(m);  // the largest squared norm's root: the same as the largest root
   }
 
   // Neighbour lists and correction matrices of the initial state (for the first time step).
