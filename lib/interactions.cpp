@@ -42,10 +42,12 @@ void velocity_gradient(const PairInputs& in, const NeighborList& nl, const PairP
       if (real_i && kj == Kind::Real && r2 < near2) near2 = r2;
       if (r2 >= rs2 || r2 == 0.0) continue;
       const double r = std::sqrt(r2);
-      const double dw_r = ker.dWdr(r) / r;
+      double w = 0.0, dw = 0.0;
+      ker.W_dWdr(r, w, dw);
+      const double dw_r = dw / r;
       if (pk) {
         pk[k].dw_r = dw_r;
-        if (p.art_stress) pk[k].fn = artificial_stress_factor(ker.W(r) * inv_w_dx, p.art_n);
+        if (p.art_stress) pk[k].fn = artificial_stress_factor(w * inv_w_dx, p.art_n);
       }
       const Vec2 g = dw_r * xij;
       const double Vj = in.V[j];

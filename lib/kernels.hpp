@@ -10,6 +10,7 @@
 //   K::sigma(h)     normalisation constant a_d for dimension Dim
 //   K::W(r, h)      kernel value
 //   K::dWdr(r, h)   radial derivative; grad_i W_ij = dWdr(r_ij) * (x_i - x_j) / r_ij
+//   K::shape_dshape(q, w, dw)  the bracket and its derivative at once, as shape() and dshape()
 #pragma once
 
 #include <cmath>
@@ -48,6 +49,22 @@ struct QuinticSpline {
     if (q < 1.0) w -= 75.0 * p4(1.0 - q);
     return w;
   }
+  static void shape_dshape(double q, double& w, double& dw) {  // both, same arithmetic
+    w = 0.0;
+    dw = 0.0;
+    if (q < 3.0) {
+      w += p5(3.0 - q);
+      dw -= 5.0 * p4(3.0 - q);
+    }
+    if (q < 2.0) {
+      w -= 6.0 * p5(2.0 - q);
+      dw += 30.0 * p4(2.0 - q);
+    }
+    if (q < 1.0) {
+      w += 15.0 * p5(1.0 - q);
+      dw -= 75.0 * p4(1.0 - q);
+    }
+  }
   static double W(double r, double h) { return sigma(h) * shape(r / h); }
   static double dWdr(double r, double h) { return sigma(h) * dshape(r / h) / h; }
 
@@ -76,6 +93,16 @@ struct CubicSpline {
     if (q < 2.0) return -0.75 * (2.0 - q) * (2.0 - q);
     return 0.0;
   }
+  static void shape_dshape(double q, double& w, double& dw) {  // both, same arithmetic
+    w = dw = 0.0;
+    if (q < 1.0) {
+      w = 1.0 - 1.5 * q * q + 0.75 * q * q * q;
+      dw = -3.0 * q + 2.25 * q * q;
+    } else if (q < 2.0) {
+      w = 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q);
+      dw = -0.75 * (2.0 - q) * (2.0 - q);
+    }
+  }
   static double W(double r, double h) { return sigma(h) * shape(r / h); }
   static double dWdr(double r, double h) { return sigma(h) * dshape(r / h) / h; }
 };
@@ -103,6 +130,10 @@ struct WendlandC2 {
     if (Dim == 1) return -3.0 * q * s * s;  // d/dq [s^3 (1 + 1.5q)]
     return -5.0 * q * s * s * s;            // d/dq [s^4 (1 + 2q)]
   }
+  static void shape_dshape(double q, double& w, double& dw) {
+    w = shape(q);
+    dw = dshape(q);
+  }
   static double W(double r, double h) { return sigma(h) * shape(r / h); }
   static double dWdr(double r, double h) { return sigma(h) * dshape(r / h) / h; }
 };
@@ -115,6 +146,11 @@ struct KernelAt {
   explicit KernelAt(double h) : inv_h(1.0 / h), cw(K::sigma(h)), cdw(K::sigma(h) / h) {}
   double W(double r) const { return cw * K::shape(r * inv_h); }
   double dWdr(double r) const { return cdw * K::dshape(r * inv_h); }
+  void W_dWdr(double r, double& w, double& dw) const {  // both at once (one branch)
+    K::shape_dshape(r * inv_h, w, dw);
+    w *= cw;
+    dw *= cdw;
+  }
   double inv_h, cw, cdw;
 };
 

@@ -122,6 +122,10 @@ void expect_bound_kernel_matches() {
       const double r = q * h;
       EXPECT_NEAR(k.W(r), K::W(r, h), 1e-14 * K::W(0.0, h)) << K::name << " q " << q;
       EXPECT_NEAR(k.dWdr(r), K::dWdr(r, h), 1e-14 * K::W(0.0, h) / h) << K::name << " q " << q;
+      double w = 0, dw = 0;
+      k.W_dWdr(r, w, dw);
+      EXPECT_EQ(w, k.W(r)) << K::name << " q " << q;  // the same arithmetic, bit for bit
+      EXPECT_EQ(dw, k.dWdr(r)) << K::name << " q " << q;
     }
   }
 }
