@@ -248,33 +248,34 @@ TEST(Solver, ReusedNeighbourListsMatchRebuildingEveryStep) {
   // (rebuilt when a particle has moved half the skin) give the run of lists rebuilt every step
   // (skin 0), up to round-off. A list kept too long would miss the pairs across the gap.
   auto run = [](double skin) {
-    sphrock::Setup s = block(8, 8);
+    sphrock::Setup s = block(6, 6);
     const std::size_t n = s.particles.size();
     for (std::size_t i = 0; i < n; ++i)
-      s.particles.add(s.particles.x[i] + Vec2(11e-3, 0.0), s.particles.m[i], 2500.0, Kind::Real);
+      s.particles.add(s.particles.x[i] + Vec2(9e-3, 0.0), s.particles.m[i], 2500.0, Kind::Real);
     s.material.E = 2e6;
     s.material.rho0 = 1000.0;
     for (std::size_t i = 0; i < s.particles.size(); ++i) {
       s.particles.m[i] = 1000.0 * s.dx * s.dx;
       s.particles.rho[i] = 1000.0;
-      s.particles.v[i] = Vec2(i < n ? 2.0 : -2.0, 0.0);
+      s.particles.v[i] = Vec2(i < n ? 4.0 : -4.0, 0.0);
     }
     s.loading.platens = true;
     s.loading.velocity = 0.2;
     s.numerics.skin = skin;
     s.numerics.reorder_every = 0;
     Simulation sim(s);
-    sim.run(400);
+    sim.run(150);
     return sim;
   };
   const Simulation kept = run(0.2), fresh = run(0.0);
-  EXPECT_EQ(fresh.report().neighbor_builds, 400);
-  EXPECT_LT(kept.report().neighbor_builds, 100);
+  EXPECT_EQ(fresh.report().neighbor_builds, 150);
+  EXPECT_LT(kept.report().neighbor_builds, 50);
+  EXPECT_GT(kept.report().neighbor_builds, 3);
   double worst = 0.0, gap = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < kept.real_count(); ++i) {
     worst = std::max(worst, (kept.particles().x[i] - fresh.particles().x[i]).norm());
     for (std::size_t j = 0; j < kept.real_count(); ++j)
-      if ((kept.particles().x0[i].x() < 9e-3) != (kept.particles().x0[j].x() < 9e-3))
+      if ((kept.particles().x0[i].x() < 7.5e-3) != (kept.particles().x0[j].x() < 7.5e-3))
         gap = std::min(gap, (fresh.particles().x[i] - fresh.particles().x[j]).norm());
   }
   EXPECT_LT(gap, 3.5e-3);  // pairs across the gap entered the support
