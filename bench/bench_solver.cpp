@@ -4,7 +4,8 @@
 // x in [-L/4, L], y in [-H/2, H/2] (dx = 2 mm) and 207 wall particles (3 layers above, below and
 // left of the clamped quarter), 1593 in all; cubic spline, h = 1.3 dx. Here the wall particles
 // are real particles held fixed (an imposed motion), so the particle count is the same.
-// Sizes: dx (1593 particles), dx/2, dx/4 and dx/25 (about 1M particles); 2 OpenMP threads.
+// Sizes: dx (1593 particles), dx/2, dx/4 and dx/25 (about 1M particles); 2 OpenMP threads
+// (used above Numerics::parallel_min particles: BM_ElasticStepThreaded/1 lowers it to 512).
 //
 // Run:   build/bench/bench_solver [--benchmark_filter=...]   (or `make bench`)
 // Shows: items_per_second = particle-steps per second; bytes_per_particle = memory held by the
@@ -70,10 +71,12 @@ Setup pysph_plate(int refine) {
   return s;
 }
 
-void BM_ElasticStep(benchmark::State& state) {
+void run_steps(benchmark::State& state, std::size_t parallel_min) {
   omp_set_num_threads(2);
   const int refine = static_cast<int>(state.range(0));
-  Simulation sim(pysph_plate(refine));
+  Setup setup = pysph_plate(refine);
+  setup.numerics.parallel_min = parallel_min;
+  Simulation sim(std::move(setup));
   sim.step();  // first step: lists and reserves
   const long builds0 = sim.report().neighbor_builds;
   for (auto _ : state) sim.step();
@@ -88,11 +91,26 @@ void BM_ElasticStep(benchmark::State& state) {
       static_cast<double>(state.iterations());
 }
 
+// Default numerics (serial below Numerics::parallel_min = 4096 particles).
+void BM_ElasticStep(benchmark::State& state) {
+  run_steps(state, Numerics{}.parallel_min);
+}
+
+// The same with the 2 threads from 512 particles (pays on an idle machine only).
+void BM_ElasticStepThreaded(benchmark::State& state) {
+  run_steps(state, 512);
+}
+
 }  // namespace
 
 BENCHMARK(BM_ElasticStep)->Arg(1)->Iterations(1000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ElasticStep)->Arg(2)->Iterations(300)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ElasticStep)->Arg(4)->Iterations(100)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ElasticStep)->Arg(25)->Iterations(5)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ElasticStepThreaded)
+    ->Arg(1)
+    ->Iterations(1000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 BENCHMARK_MAIN();

@@ -14,7 +14,6 @@ namespace {
 inline bool stress_carrier(Kind k) {
   return k != Kind::BoundaryI;
 }
-constexpr std::size_t kParallelMin = 4096;  // below this, threads cost more than they save
 }  // namespace
 
 template <class K>
@@ -26,7 +25,7 @@ void velocity_gradient(const PairInputs& in, const NeighborList& nl, const PairP
   const KernelAt<K> ker(p.h);
   // One pass: raw sums with the plain gradient g, then the correction applied once, as
   // sum V_j (v_j - v_i) (x) (Lc g) = (sum V_j (v_j - v_i) (x) g) Lc^T, and likewise for drho.
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
+#pragma omp parallel for schedule(static) if (n > p.parallel_min)
   for (std::size_t i = 0; i < n; ++i) {
     Mat2 Li = Mat2::Zero(), B = Mat2::Zero(), M = Mat2::Zero();
     double near2 = std::numeric_limits<double>::infinity();
@@ -87,7 +86,7 @@ void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairPar
   const double eps_h2 = 0.01 * p.h * p.h;
   const double inv_w_dx = 1.0 / p.w_dx;
   const KernelAt<K> ker(p.h);
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
+#pragma omp parallel for schedule(static) if (n > p.parallel_min)
   for (std::size_t i = 0; i < n; ++i) {
     Vec2 ai = Vec2::Zero();
     double dei = 0.0;

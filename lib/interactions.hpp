@@ -49,6 +49,7 @@ struct PairParams {
   double correction_cap = 2.0;  // largest spectral norm of Lc (see velocity_gradient)
   bool damage_weight = false;
   double rep_r0 = 0.0, rep_D = 0.0;  // type I repulsion (boundary.hpp)
+  std::size_t parallel_min = 4096;   // OpenMP over i above this many particles
 };
 
 struct PairInputs {

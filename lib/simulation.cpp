@@ -113,6 +113,7 @@ struct Simulation::Impl {
         setup.material.enable_damage && setup.material.damage_rule == DamageRule::Seed;
     pp.rep_r0 = 0.4 * setup.dx;
     pp.rep_D = 0.1 * c * c;
+    pp.parallel_min = nu.parallel_min;
 
     id.resize(n_real);
     where.resize(n_real);
@@ -362,7 +363,7 @@ struct Simulation::Impl {
     const PlaneMode plane = setup.numerics.plane;
     const bool frozen =
         setup.material.enable_damage && setup.material.damage_rule == DamageRule::Seed;
-#pragma omp parallel for schedule(static) if (n_real > 4096)
+#pragma omp parallel for schedule(static) if (n_real > pp.parallel_min)
     for (std::size_t i = 0; i < n_real; ++i) {
       if (frozen && p.D[i] == 0.0) {
         dsigma[i].setZero();
@@ -378,7 +379,7 @@ struct Simulation::Impl {
   // Stress power sigma : L / rho (plus sigma_zz D_zz in plane strain is zero, in plane stress
   // sigma_zz = 0): the energy equation's stress part, exact dual of the momentum stress term.
   void stress_power() {
-#pragma omp parallel for schedule(static) if (n_real > 4096)
+#pragma omp parallel for schedule(static) if (n_real > pp.parallel_min)
     for (std::size_t i = 0; i < n_real; ++i)
       de[i] += (p.sigma[i].cwiseProduct(L[i])).sum() / p.rho[i];
   }
@@ -387,7 +388,7 @@ struct Simulation::Impl {
     const std::size_t n = p.size();
     const bool as = pp.art_stress;
     const double eps = setup.numerics.artificial_stress_eps;
-#pragma omp parallel for schedule(static) if (n > 4096)
+#pragma omp parallel for schedule(static) if (n > pp.parallel_min)
     for (std::size_t i = 0; i < n; ++i) {
       Q[i] = pp.correction && p.kind[i] != Kind::BoundaryI ? Mat2(p.sigma[i] * Lc[i]) : p.sigma[i];
       R[i] = as ? artificial_stress(p.sigma[i], p.rho[i], eps) : Mat2::Zero();

@@ -59,6 +59,11 @@ struct Numerics {
   double skin = 0.2;            // neighbour-list skin in units of h (lists reused meanwhile)
   double min_distance = 0.2;    // a real pair closer than this times dx is a failure
   bool artificial_heat = true;  // artificial heat (heat_g1, heat_g2)
+  // Pair loops and per-particle stages use OpenMP threads above this many particles. Measured
+  // (bench_solver, 1593 particles, 2 threads): 0.39 ms per step threaded vs 0.68 ms serial on an
+  // idle 2-core machine, but 6-14 ms threaded while another process held one core; the default
+  // keeps small runs serial.
+  std::size_t parallel_min = 4096;
 };
 
 // Loading by rigid platens on the top (y = y_max) and bottom (y = y_min) faces.

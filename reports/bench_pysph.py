@@ -43,15 +43,18 @@ def main():
         t_long = time_pysph(100 + a.steps, d)
     pysph_rate = PARTICLES * a.steps / (t_long - t_short)
     bench = os.path.join(a.build, "bench", "bench_solver")
-    out = subprocess.run([bench, "--benchmark_filter=BM_ElasticStep/1/", "--benchmark_format=json"],
+    out = subprocess.run([bench, "--benchmark_filter=BM_ElasticStep(Threaded)?/1/",
+                          "--benchmark_format=json"],
                          check=True, capture_output=True, text=True).stdout
-    b = json.loads(out)["benchmarks"][0]
-    ours = b["items_per_second"]
     print(f"PySPH 1.0b1 --openmp: {a.steps} steps in {t_long - t_short:.2f} s "
           f"= {pysph_rate / 1e6:.3f} M particle-steps/s ({PARTICLES} particles)")
-    print(f"sphrock bench_solver: {ours / 1e6:.3f} M particle-steps/s, "
-          f"{b['bytes_per_particle']:.0f} bytes/particle")
-    print(f"ratio sphrock / PySPH: {ours / pysph_rate:.2f} (target >= 10)")
+    for b in json.loads(out)["benchmarks"]:
+        ours = b["items_per_second"]
+        how = ("2 threads from 512 particles" if "Threaded" in b["name"]
+               else "default numerics: serial below 4096 particles")
+        print(f"sphrock bench_solver ({how}): {ours / 1e6:.3f} M particle-steps/s, "
+              f"{b['bytes_per_particle']:.0f} bytes/particle; "
+              f"ratio sphrock / PySPH: {ours / pysph_rate:.2f} (target >= 10)")
 
 
 if __name__ == "__main__":
