@@ -49,6 +49,7 @@ struct PairParams {
   double correction_cap = 2.0;  // largest spectral norm of Lc (see velocity_gradient)
   bool damage_weight = false;
   double rep_r0 = 0.0, rep_D = 0.0;  // type I repulsion (boundary.hpp)
+  std::size_t parallel_min = 4096;   // OpenMP over i above this many particles
 };
 
 struct PairInputs {
@@ -56,6 +57,7 @@ struct PairInputs {
   const Vec2* v = nullptr;
   const double* rho = nullptr;
   const double* m = nullptr;
+  const double* V = nullptr;  // volumes m / rho (computed once per evaluation, as rho changes)
   const double* D = nullptr;
   const double* e = nullptr;
   const Kind* kind = nullptr;
@@ -65,16 +67,26 @@ struct PairInputs {
   const double* q = nullptr;  // artificial heat coefficients (pass B, when on)
 };
 
+// What pass A leaves for pass B per list entry (same positions): dW/dr / r and the artificial
+// stress factor f^n (when on); both 0 outside the support, at r = 0 or with a type I particle.
+struct PairKernel {
+  double dw_r = 0.0, fn = 0.0;
+};
+
 // Pass A for i < n (with the correction matrices Lc_i when on); real-real pairs only enter
-// `nearest` (distance to the nearest real neighbour).
+// `nearest` (distance to the nearest real neighbour). When pk is given (one per list entry,
+// nl.pairs()), it receives the PairKernel of every entry of i < n.
 template <class K>
 void velocity_gradient(const PairInputs& in, const NeighborList& nl, const PairParams& p,
                        std::size_t n, Mat2* L, double* drho, double* divv, double* nearest,
-                       Mat2* Lc);
+                       Mat2* Lc, PairKernel* pk = nullptr);
 
 // Pass B for i < n (all particles whose force is wanted: real ones and the platens' virtual ones).
+// pk: pass A's PairKernel per entry at the same positions, valid for i < n_pk (the kernel and
+// the square root are then not evaluated again; the same values, bit for bit).
 template <class K>
 void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairParams& p,
-                     std::size_t n, Vec2* a, double* de);
+                     std::size_t n, Vec2* a, double* de, const PairKernel* pk = nullptr,
+                     std::size_t n_pk = 0);
 
 }  // namespace sphrock

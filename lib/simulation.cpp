@@ -48,8 +48,9 @@ struct Simulation::Impl {
   long builds = 0, last_reorder = 0;
   // Work arrays (per particle, real first).
   std::vector<Mat2> L, Lc, Q, R, dsigma;
-  std::vector<double> drho, divv, qh, nearest, dszz, de;
+  std::vector<double> drho, divv, qh, nearest, dszz, de, vol;
   std::vector<Vec2> a;
+  std::vector<PairKernel> pk;  // pass A's kernel values per list entry, reused by pass B
   std::unique_ptr<Integrator> integ;
   StepReport rep;
   double t = 0.0, dt_cur = 0.0;
@@ -114,6 +115,7 @@ struct Simulation::Impl {
         setup.material.enable_damage && setup.material.damage_rule == DamageRule::Seed;
     pp.rep_r0 = 0.4 * setup.dx;
     pp.rep_D = 0.1 * c * c;
+    pp.parallel_min = nu.parallel_min;
 
     id.resize(n_real);
     where.resize(n_real);
@@ -124,8 +126,10 @@ struct Simulation::Impl {
     platens.init(p, n_real, setup.dx, ld, setup.material.rho0);
     init_strength();
     integ = make_integrator(nu.integrator);
-    // Room for the virtual particles so that the step never reallocates.
-    reserve(n_real + n_real / 2 + 1024);
+    // Room for the virtual particles of the initial selection and a quarter more, so that the
+    // step rarely reallocates (boundary_and_neighbors grows it when a selection needs more).
+    platens.select(p, n_real, support + skin);
+    reserve(n_real + platens.count() + platens.count() / 4 + 16);
     initial_pass();
     start_velocity();
 
@@ -186,17 +190,18 @@ struct Simulation::Impl {
   void reserve(std::size_t n) {
     p.for_each_field([n](const char*, auto& v) { v.reserve(n); });
     for (auto* v : {&L, &Lc, &Q, &R, &dsigma}) v->reserve(n);
-    for (auto* v : {&drho, &divv, &qh, &nearest, &dszz, &de}) v->reserve(n);
+    for (auto* v : {&drho, &divv, &qh, &nearest, &dszz, &de, &vol}) v->reserve(n);
     a.reserve(n);
     x_build.reserve(n);
   }
 
   void size_work() {
     const std::size_t n = p.size();
-    if (n > a.capacity()) reserve(n + n / 4);
+    if (n > a.capacity()) reserve(n + (n - n_real) / 4 + 16);
     for (auto* v : {&L, &Lc, &Q, &R, &dsigma}) v->resize(n, Mat2::Zero());
-    for (auto* v : {&drho, &divv, &qh, &nearest, &dszz, &de}) v->resize(n, 0.0);
+    for (auto* v : {&drho, &divv, &qh, &nearest, &dszz, &de, &vol}) v->resize(n, 0.0);
     a.resize(n, Vec2::Zero());
+    pk.resize(nl.pairs());
   }
 
   double vmax() const {
@@ -212,20 +217,20 @@ struct Simulation::Impl {
 
   // Largest spectral norm of the correction matrices of the real particles (1 without).
   void update_lc_max() {
-    double m = 1.0;
+    double m = 1.0;  // squared spectral norms
     if (pp.correction)
       for (std::size_t i = 0; i < n_real; ++i) {
         const Mat2& A = Lc[i];
         const double f2 = A.squaredNorm(), det = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
-        const double s2 = 0.5 * (f2 + std::sqrt(std::max(0.0, f2 * f2 - 4.0 * det * det)));
-        m = std::max(m, std::sqrt(s2));
+        m = std::max(m, 0.5 * (f2 + std::sqrt(std::max(0.0, f2 * f2 - 4.0 * det * det))));
       }
-    lc_max = m;
+    lc_max = std::sqrt(m);  // the largest squared norm's root: the same as the largest root
   }
 
   // Neighbour lists and correction matrices of the initial state (for the first time step).
   void initial_pass() {
     boundary_and_neighbors();
+    volumes();
     const PairInputs in = inputs();
     with_kernel_2d(setup.numerics.kernel, [&](auto k) {
       velocity_gradient<decltype(k)>(in, nl, pp, n_real, L.data(), drho.data(), divv.data(),
@@ -257,13 +262,19 @@ struct Simulation::Impl {
   }
 
   // Regenerates the virtual particles; rebuilds (and every reorder_every steps re-sorts) the
-  // neighbour lists when a particle has moved more than a quarter of the skin since the build.
+  // neighbour lists when a particle has moved more than half the skin since the build. Lists
+  // hold the pairs closer than support + skin at the build, so while no particle (real or
+  // virtual) has moved half the skin, no pair outside them is within the support. The virtual
+  // particles are in the check: their motion includes twice the platens' (mirrors) or the
+  // platens' own (type I), so the platens have moved less than half the skin too, and a real
+  // particle left out of the mirrored set (beyond support + skin of the plane at the build) is
+  // still beyond the support of it (tests/test_solver.cpp: ReusedNeighbourLists...).
   void boundary_and_neighbors() {
     set_platens_at(t);
     platens.regenerate(p, n_real);
     bool rebuild = x_build.size() != p.size();
     if (!rebuild) {
-      const double lim2 = 0.0625 * skin * skin;
+      const double lim2 = 0.25 * skin * skin;
       for (std::size_t i = 0; i < p.size() && !rebuild; ++i)
         rebuild = (p.x[i] - x_build[i]).squaredNorm() > lim2;
     }
@@ -271,6 +282,8 @@ struct Simulation::Impl {
     const int every = setup.numerics.reorder_every;
     if (every > 0 && (builds == 0 || nstep - last_reorder >= every)) reorder();
     platens.select(p, n_real, support + skin);
+    const std::size_t n_all = n_real + platens.count();
+    if (n_all > a.capacity()) reserve(n_all + platens.count() / 4 + 16);
     platens.regenerate(p, n_real);
     cells.build(p.x, support + skin);
     cells.neighbors(p.x, nl);
@@ -337,6 +350,7 @@ struct Simulation::Impl {
     in.v = p.v.data();
     in.rho = p.rho.data();
     in.m = p.m.data();
+    in.V = vol.data();
     in.D = p.D.data();
     in.e = p.e.data();
     in.kind = p.kind.data();
@@ -352,12 +366,13 @@ struct Simulation::Impl {
   void rates(double tt) {
     set_platens_at(tt);
     platens.regenerate(p, n_real);
+    volumes();
     const PairInputs in = inputs();
     const KernelKind kk = setup.numerics.kernel;
     with_kernel_2d(kk, [&](auto k) {
       using K = decltype(k);
       velocity_gradient<K>(in, nl, pp, n_real, L.data(), drho.data(), divv.data(), nearest.data(),
-                           Lc.data());
+                           Lc.data(), pk.data());
     });
     update_lc_max();
     platens.for_each_mirror([&](std::size_t g, Index src) {
@@ -368,17 +383,23 @@ struct Simulation::Impl {
     stress_rates();
     pair_stress_terms();
     with_kernel_2d(kk, [&](auto k) {
-      momentum_energy<decltype(k)>(in, nl, pp, p.size(), a.data(), de.data());
+      momentum_energy<decltype(k)>(in, nl, pp, p.size(), a.data(), de.data(), pk.data(), n_real);
     });
     stress_power();
     body_terms();
+  }
+
+  // Particle volumes m / rho of the state now in the arrays (the pair loops read V_j).
+  void volumes() {
+    const std::size_t n = p.size();
+    for (std::size_t i = 0; i < n; ++i) vol[i] = p.m[i] / p.rho[i];
   }
 
   void stress_rates() {
     const PlaneMode plane = setup.numerics.plane;
     const bool frozen =
         setup.material.enable_damage && setup.material.damage_rule == DamageRule::Seed;
-#pragma omp parallel for schedule(static) if (n_real > 4096)
+#pragma omp parallel for schedule(static) if (n_real > pp.parallel_min)
     for (std::size_t i = 0; i < n_real; ++i) {
       if (frozen && p.D[i] == 0.0) {
         dsigma[i].setZero();
@@ -394,7 +415,7 @@ struct Simulation::Impl {
   // Stress power sigma : L / rho (plus sigma_zz D_zz in plane strain is zero, in plane stress
   // sigma_zz = 0): the energy equation's stress part, exact dual of the momentum stress term.
   void stress_power() {
-#pragma omp parallel for schedule(static) if (n_real > 4096)
+#pragma omp parallel for schedule(static) if (n_real > pp.parallel_min)
     for (std::size_t i = 0; i < n_real; ++i)
       de[i] += (p.sigma[i].cwiseProduct(L[i])).sum() / p.rho[i];
   }
@@ -403,7 +424,7 @@ struct Simulation::Impl {
     const std::size_t n = p.size();
     const bool as = pp.art_stress;
     const double eps = setup.numerics.artificial_stress_eps;
-#pragma omp parallel for schedule(static) if (n > 4096)
+#pragma omp parallel for schedule(static) if (n > pp.parallel_min)
     for (std::size_t i = 0; i < n; ++i) {
       Q[i] = pp.correction && p.kind[i] != Kind::BoundaryI ? Mat2(p.sigma[i] * Lc[i]) : p.sigma[i];
       R[i] = as ? artificial_stress(p.sigma[i], p.rho[i], eps) : Mat2::Zero();
@@ -580,9 +601,10 @@ std::size_t Simulation::bytes() const {
   b += (m.L.capacity() + m.Lc.capacity() + m.Q.capacity() + m.R.capacity() + m.dsigma.capacity()) *
        sizeof(Mat2);
   b += (m.drho.capacity() + m.divv.capacity() + m.qh.capacity() + m.nearest.capacity() +
-        m.dszz.capacity() + m.de.capacity()) *
+        m.dszz.capacity() + m.de.capacity() + m.vol.capacity()) *
        sizeof(double);
-  b += (m.a.capacity() + m.x_build.capacity()) * sizeof(Vec2);
+  b +=
+      (m.a.capacity() + m.x_build.capacity()) * sizeof(Vec2) + m.pk.capacity() * sizeof(PairKernel);
   b += (m.id.capacity() + m.where.capacity()) * sizeof(Index) + m.fixed.capacity();
   // The integrator's half-step copies: v (2), rho, sigma (4), sigma_zz, e per real particle.
   b += m.n_real * 9 * sizeof(double);
