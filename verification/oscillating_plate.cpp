@@ -5,7 +5,7 @@
 // viscosity alpha = beta = 1).
 //
 // Run:   build/verification/verify_oscillating_plate [--quick] [--out DIR] [--periods P]
-//        [--kernel quintic|cubic]
+//        [--kernel quintic|cubic] [--h-over-dx H] [--artificial-stress-eps E] (studies)
 // Shows: the period (twice the mean spacing of the zero crossings of the tip's mean vertical
 //        displacement) within 5 % of the thin-plate value 0.254 s, with the quintic and with the
 //        cubic kernel, and closer to it than PySPH 1.0b1 on its own set-up (about 0.29 s,
@@ -41,9 +41,17 @@ namespace {
 
 constexpr double kT_thin = 0.254;
 
-void run_case(Results& res, KernelKind kernel, double dx, double periods, bool quick) {
+// Study overrides (0 = the set-up's value): h / dx and the artificial-stress epsilon.
+struct Study {
+  double h_over_dx = 0.0, eps = -1.0;
+};
+
+void run_case(Results& res, KernelKind kernel, double dx, double periods, bool quick,
+              const Study& st) {
   const std::string tag = kernel_name(kernel);
-  const verify::PlateProblem pb = verify::oscillating_plate(dx, kernel);
+  verify::PlateProblem pb = verify::oscillating_plate(dx, kernel);
+  if (st.h_over_dx > 0) pb.setup.numerics.h_over_dx = st.h_over_dx;
+  if (st.eps >= 0) pb.setup.numerics.artificial_stress_eps = st.eps;
   Simulation sim(pb.setup);
 
   std::vector<double> ts, uy;
@@ -114,10 +122,15 @@ int main(int argc, char** argv) {
   // --kernel quintic|cubic runs one kernel.
   const double periods = std::stod(option(argc, argv, "--periods", quick ? "0.8" : "5.6"));
   const std::string only = option(argc, argv, "--kernel", "");
+  Study st;  // --h-over-dx H, --artificial-stress-eps E: studies only (the records say so)
+  st.h_over_dx = std::stod(option(argc, argv, "--h-over-dx", "0"));
+  st.eps = std::stod(option(argc, argv, "--artificial-stress-eps", "-1"));
+  if (st.h_over_dx > 0) res.meta("study_h_over_dx", std::to_string(st.h_over_dx));
+  if (st.eps >= 0) res.meta("study_artificial_stress_eps", std::to_string(st.eps));
   res.meta("dx", std::to_string(dx));
   res.meta("periods_run", std::to_string(periods));
   for (KernelKind k : {KernelKind::Quintic, KernelKind::Cubic})
-    if (only.empty() || only == kernel_name(k)) run_case(res, k, dx, periods, quick);
+    if (only.empty() || only == kernel_name(k)) run_case(res, k, dx, periods, quick, st);
   res.info("pysph_1.0b1_period", 0.29, "s").note =
       "PySPH oscillating_plate.py on its own set-up, REFERENCES.md section 4 (not rerun here)";
   return res.write(argc, argv);
