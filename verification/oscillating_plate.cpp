@@ -1,8 +1,9 @@
 // Oscillating plate (Gray, Monaghan & Swift 2001; issue 3, item 3; ../shared/REFERENCES.md
 // section 4): the set-up of plate_problem.hpp (a cantilever L = 0.2 m, H = 0.02 m, 10 rows of
 // particles at dx = 2 mm, clamped over L/4, moving with the first bending mode v_y(x) =
-// V_f c0 f(x), V_f = 0.05, c0 = sqrt(K/rho); h = 1.3 dx, artificial stress on (eps 0.3, n 4),
-// viscosity alpha = beta = 1).
+// V_f c0 f(x), V_f = 0.05, c0 = sqrt(K/rho); h = 1.3 dx (cubic) or 1.0 dx (quintic: the same
+// kernel reach, see plate_problem.hpp), artificial stress on (eps 0.3, n 4), viscosity
+// alpha = beta = 1).
 //
 // Run:   build/verification/verify_oscillating_plate [--quick] [--out DIR] [--periods P]
 //        [--kernel quintic|cubic] [--h-over-dx H] [--artificial-stress-eps E] (studies)
@@ -15,13 +16,12 @@
 //        reported. No correction for shear deformation is applied: the reference is the thin-plate
 //        value, so the Timoshenko lengthening (about 1 % at L/H = 10) is part of the measured
 //        error.
-// Measured (see the closing note of issue 3): cubic, dx = 2 mm, 1.6 periods: 0.2753 s, 8.4 %
-//        long; quintic 0.2806 s, 10.5 % long, with the smallest pair distance 0.38 dx (below the
-//        dx/2 bound). The 5 % target is missed, though both are closer than PySPH's 0.29 s. The
+// Measured (full 5.6-period runs, dx = 2 mm): cubic 0.2765 s (+8.9 %, smallest pair distance
+//        0.65 dx); quintic at h = 1.0 dx 0.2750 s (+8.3 %, 0.86 dx; at h = 1.3 dx it clumped:
+//        0.265 dx). The 5 % target is missed, though both are closer than PySPH's 0.29 s. The
 //        error falls with resolution at about second order (cubic: 0.327 s at 5 rows, 0.275 s
 //        at 10 rows) and not with amplitude (V_f = 0.01 gives the same period at 5 rows): the
-//        10-row plate under-resolves the bending field. The full 5.6-period run takes about
-//        4 min CPU (cubic) + 10 min (quintic) on one core.
+//        10-row plate under-resolves the bending field.
 // --quick: dx = 4 mm (5 rows), 0.8 of a period, a regression guard only (the half period from
 //        the first zero crossing, bounded by what that resolution reached, and the pair distance);
 //        full: dx = 2 mm, 5.6 periods, judged against the targets above.
@@ -85,10 +85,10 @@ void run_case(Results& res, KernelKind kernel, double dx, double periods, bool q
         1.0 - std::pow(peaks.back() / peaks.front(), 1.0 / static_cast<double>(peaks.size() - 1));
   const double E1 = r.kinetic_energy + r.internal_energy;
   if (quick) {
-    // Regression guard at the coarse quick resolution (5 rows), where the period is about 0.33 to
-    // 0.35 s: twice the first zero crossing, bounded by what this resolution reached.
+    // Regression guard at the coarse quick resolution (5 rows): twice the first zero crossing,
+    // measured 0.329 s (cubic) and 0.324 s (quintic); bound 5 % above the larger.
     const double t_half = z.empty() ? std::nan("") : 2.0 * z[0];
-    res.at_most(tag + "/quick_period_from_first_crossing", t_half, 0.37, "s").note =
+    res.at_most(tag + "/quick_period_from_first_crossing", t_half, 0.345, "s").note =
         "regression guard at dx = 4 mm, not the target (the full run judges 0.254 s within 5 %)";
   } else {
     res.relative(tag + "/period", period, kT_thin, 0.05, "s");

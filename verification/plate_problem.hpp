@@ -4,7 +4,13 @@
 // lib/analytic.hpp OscillatingPlate): a cantilever L = 0.2 m, H = 0.02 m (faces at y = -H/2 and
 // H/2), E = 2 MPa, nu = 0.3975, rho = 1000 kg/m^3, clamped over L/4 (x in [-L/4, 0): real
 // particles held at u = 0, a rigid clamp with its face at x = 0), moving with the first bending
-// mode; h = 1.3 dx, plane strain, artificial stress on (eps 0.3, n 4, Gray et al.'s values).
+// mode; plane strain, artificial stress on (eps 0.3, n 4, Gray et al.'s values).
+// Smoothing length: Gray et al.'s h = 1.3 dx for the cubic (support 2h = 2.6 dx); the quintic
+// gets the same reach, h = 1.0 dx (support 3h = 3.0 dx, 28 neighbours against the cubic's 21;
+// h = 1.3 dx would give it 3.9 dx and 48). Measured with the full 5.6-period run at dx = 2 mm
+// (`verify_oscillating_plate --kernel quintic [--h-over-dx 1.3]`): quintic at h = 1.3 dx clumps
+// under tension (smallest pair distance 0.265 dx, period 0.2828 s); at h = 1.0 dx it does not
+// (0.86 dx, period 0.2750 s).
 #pragma once
 
 #include <cmath>
@@ -33,7 +39,7 @@ inline PlateProblem oscillating_plate(double dx, KernelKind kernel, bool correct
             ny = static_cast<int>(std::lround(op.H / dx));
   s.particles = lattice(nx, ny, dx, op.rho, -0.25 * op.L, -0.5 * op.H);
   s.numerics.kernel = kernel;
-  s.numerics.h_over_dx = 1.3;
+  s.numerics.h_over_dx = kernel == KernelKind::Quintic ? 1.0 : 1.3;
   s.numerics.kernel_correction = correction;
   s.numerics.plane = PlaneMode::Strain;
   s.numerics.artificial_stress = true;
