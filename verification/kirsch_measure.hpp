@@ -124,9 +124,10 @@ inline std::vector<double> kinematic_hoop(const Simulation& sim, const Case& c,
   NeighborList nl;
   find_neighbors(x0, pp.support, nl);
   std::vector<Mat2> L(n), Lc(n, Mat2::Identity());
-  std::vector<double> drho(n), divv(n), nearest(n);
+  std::vector<double> drho(n), divv(n), nearest(n), V(n);
+  for (std::size_t i = 0; i < n; ++i) V[i] = P.m[i] / P.rho[i];
   PairInputs in;
-  in.x = x0.data(), in.v = u.data(), in.rho = P.rho.data(), in.m = P.m.data();
+  in.x = x0.data(), in.v = u.data(), in.rho = P.rho.data(), in.m = P.m.data(), in.V = V.data();
   in.D = P.D.data(), in.e = P.e.data(), in.kind = P.kind.data(), in.Lc = Lc.data();
   with_kernel_2d(nu.kernel, [&](auto kk) {
     velocity_gradient<decltype(kk)>(in, nl, pp, n, L.data(), drho.data(), divv.data(),
