@@ -123,4 +123,10 @@ bool has_flag(int argc, char** argv, const std::string& flag) {
   return false;
 }
 
+std::string option_value(int argc, char** argv, const std::string& name, const std::string& def) {
+  for (int i = 1; i + 1 < argc; ++i)
+    if (name == argv[i]) return argv[i + 1];
+  return def;
+}
+
 }  // namespace sphrock

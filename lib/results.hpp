@@ -55,5 +55,7 @@ class Results {
 
 // True when argv holds the flag (e.g. "--quick").
 bool has_flag(int argc, char** argv, const std::string& flag);
+// The value after "--name" in argv (e.g. "--out DIR"), or def.
+std::string option_value(int argc, char** argv, const std::string& name, const std::string& def);
 
 }  // namespace sphrock

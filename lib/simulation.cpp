@@ -131,6 +131,7 @@ struct Simulation::Impl {
     platens.select(p, n_real, support + skin);
     reserve(n_real + platens.count() + platens.count() / 4 + 16);
     initial_pass();
+    x_centre = mid_width();
     start_velocity();
 
     const double lim = stable_dt();
@@ -142,6 +143,16 @@ struct Simulation::Impl {
         throw std::invalid_argument(s.str());
       }
     }
+  }
+
+  // Mid-line of the real particles' x extent (x_centre).
+  double mid_width() const {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (std::size_t i = 0; i < n_real; ++i) {
+      lo = std::min(lo, p.x[i].x());
+      hi = std::max(hi, p.x[i].x());
+    }
+    return 0.5 * (lo + hi);
   }
 
   // The platens' homogeneous compression field at platen speed `speed`.
@@ -158,12 +169,6 @@ struct Simulation::Impl {
   // Loading::initial_velocity: Homogeneous starts every free real particle on v_hom at the
   // loading's first speed (the seed's displacement per step over the first stable step).
   void start_velocity() {
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (std::size_t i = 0; i < n_real; ++i) {
-      lo = std::min(lo, p.x[i].x());
-      hi = std::max(hi, p.x[i].x());
-    }
-    x_centre = 0.5 * (lo + hi);
     const Loading& ld = setup.loading;
     if (ld.initial_velocity != InitialVelocity::Homogeneous) return;
     require(platens.enabled(), "loading.initial_velocity",

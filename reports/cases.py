@@ -17,7 +17,6 @@ a run or its analysis failed.
 """
 import argparse
 import glob
-import json
 import math
 import os
 import subprocess
@@ -429,9 +428,8 @@ def main():
           f"damaged fraction is at most {analysis.CRACK_FRACTION} (later the failed region is a "
           f"zone, not a crack), else the first frame with damage.")
     doc.write(a.out)
-    with open(os.path.join(a.out, "metrics.json"), "w") as f:
-        json.dump({"metrics": metrics, "runs": runs, "problems": problems, "claims": claims},
-                  f, indent=1, default=lambda o: o.tolist() if hasattr(o, "tolist") else str(o))
+    runio.write_metrics(a.out, {"metrics": metrics, "runs": runs, "problems": problems,
+                                "claims": claims})
     print(f"wrote {a.out}/report.md, index.html, metrics.json; {len(problems)} problem(s)")
     for p in problems:
         print("  " + p)

@@ -247,3 +247,10 @@ def acute_between(a_deg, b_deg):
     """Acute angle between two axes given by angles [deg], in [0, 90]."""
     d = abs(a_deg - b_deg) % 180.0
     return min(d, 180.0 - d)
+
+
+def write_metrics(out, obj):
+    """Writes obj as out/metrics.json (numpy arrays as lists, anything else unknown as str)."""
+    with open(os.path.join(out, "metrics.json"), "w") as f:
+        json.dump(obj, f, indent=1,
+                  default=lambda o: o.tolist() if hasattr(o, "tolist") else str(o))

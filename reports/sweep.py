@@ -17,7 +17,6 @@ at the spacing (lib/geometry.hpp), so 0.6 mm may be wider in the run than its no
 """
 import argparse
 import glob
-import json
 import math
 import os
 import subprocess
@@ -145,9 +144,7 @@ def main():
         for p in problems:
             doc.p("- " + p)
     doc.write(a.out)
-    with open(os.path.join(a.out, "metrics.json"), "w") as f:
-        json.dump({"metrics": allm, "problems": problems}, f, indent=1,
-                  default=lambda o: o.tolist() if hasattr(o, "tolist") else str(o))
+    runio.write_metrics(a.out, {"metrics": allm, "problems": problems})
     print(f"wrote {a.out}/report.md, index.html; {len(problems)} problem(s)")
     for p in problems:
         print("  " + p)

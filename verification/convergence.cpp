@@ -100,9 +100,7 @@ double self_order(double h1, double h2, double h3, double T1, double T2, double 
 
 int main(int argc, char** argv) {
   const bool quick = has_flag(argc, argv, "--quick");
-  std::string dir = ".";
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::string(argv[i]) == "--out") dir = argv[i + 1];
+  const std::string dir = option_value(argc, argv, "--out", ".");
   std::filesystem::create_directories(dir);
   const std::vector<int> bar_n = quick ? std::vector<int>{6, 8} : std::vector<int>{6, 8, 12, 16};
   const std::vector<int> plate_n = quick ? std::vector<int>{4, 5} : std::vector<int>{4, 5, 6, 8};

@@ -22,9 +22,7 @@ using namespace sphrock;
 
 int main(int argc, char** argv) {
   const bool quick = has_flag(argc, argv, "--quick");
-  std::string dir = ".";
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::string(argv[i]) == "--out") dir = argv[i + 1];
+  const std::string dir = option_value(argc, argv, "--out", ".");
   std::filesystem::create_directories(dir);
   Results r(quick ? "kirsch_kernels_quick" : "kirsch_kernels");
   kirsch::Case c;

@@ -107,24 +107,17 @@ void run_case(Results& res, KernelKind kernel, double dx, double periods, bool q
 
 }  // namespace
 
-// Value of "--name V" in argv, or def.
-std::string option(int argc, char** argv, const std::string& name, const std::string& def) {
-  for (int k = 1; k + 1 < argc; ++k)
-    if (argv[k] == name) return argv[k + 1];
-  return def;
-}
-
 int main(int argc, char** argv) {
   const bool quick = has_flag(argc, argv, "--quick");
   Results res("oscillating_plate");
   const double dx = quick ? 0.004 : 0.002;
   // --periods P shortens a full run (the >= 5 periods record then fails honestly);
   // --kernel quintic|cubic runs one kernel.
-  const double periods = std::stod(option(argc, argv, "--periods", quick ? "0.8" : "5.6"));
-  const std::string only = option(argc, argv, "--kernel", "");
+  const double periods = std::stod(option_value(argc, argv, "--periods", quick ? "0.8" : "5.6"));
+  const std::string only = option_value(argc, argv, "--kernel", "");
   Study st;  // --h-over-dx H, --artificial-stress-eps E: studies only (the records say so)
-  st.h_over_dx = std::stod(option(argc, argv, "--h-over-dx", "0"));
-  st.eps = std::stod(option(argc, argv, "--artificial-stress-eps", "-1"));
+  st.h_over_dx = std::stod(option_value(argc, argv, "--h-over-dx", "0"));
+  st.eps = std::stod(option_value(argc, argv, "--artificial-stress-eps", "-1"));
   if (st.h_over_dx > 0) res.meta("study_h_over_dx", std::to_string(st.h_over_dx));
   if (st.eps >= 0) res.meta("study_artificial_stress_eps", std::to_string(st.eps));
   res.meta("dx", std::to_string(dx));
