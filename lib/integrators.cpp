@@ -36,28 +36,31 @@ class Leapfrog final : public Integrator {
     }
     const double kick = first_ ? 0.5 * dt : 0.5 * (dt_prev_ + dt);
     const double half = 0.5 * dt;
+    // One parallel region over the items (x, v and every field; one fork per step).
+    const std::size_t items = s.v.n, nf = s.fields.size();
+    double* x = s.x.p;
+    double* v = s.v.p;
+    const double* a = s.a.p;
+    double* vh = vh_.data();
+    const std::size_t sv = s.v.stride;
+#pragma omp parallel if (items > parallel_min)
     {
-      double* x = s.x.p;
-      double* v = s.v.p;
-      const double* a = s.a.p;
-      double* vh = vh_.data();
-      const std::size_t n = s.v.size();
-#pragma omp parallel for schedule(static) if (n > 4096)
-      for (std::size_t i = 0; i < n; ++i) {
+#pragma omp for schedule(static) nowait
+      for (std::size_t i = 0; i < items * sv; ++i) {
         vh[i] += kick * a[i];
         x[i] += dt * vh[i];
         v[i] = vh[i] + half * a[i];
       }
-    }
-    for (std::size_t k = 0; k < s.fields.size(); ++k) {
-      double* f = s.fields[k].first.p;
-      const double* g = s.fields[k].second.p;
-      double* fh = fh_[k].data();
-      const std::size_t n = s.fields[k].first.size();
-#pragma omp parallel for schedule(static) if (n > 8192)
-      for (std::size_t i = 0; i < n; ++i) {
-        fh[i] += kick * g[i];
-        f[i] = fh[i] + half * g[i];
+      for (std::size_t k = 0; k < nf; ++k) {
+        double* f = s.fields[k].first.p;
+        const double* g = s.fields[k].second.p;
+        double* fh = fh_[k].data();
+        const std::size_t n = s.fields[k].first.size();
+#pragma omp for schedule(static) nowait
+        for (std::size_t i = 0; i < n; ++i) {
+          fh[i] += kick * g[i];
+          f[i] = fh[i] + half * g[i];
+        }
       }
     }
     first_ = false;
@@ -117,7 +120,7 @@ class OdeintVerlet final : public Integrator {
 
     auto system = [&](const vec& q, const vec& p, vec& a, double tt) {
       const std::size_t n = q.size();
-#pragma omp parallel for schedule(static) if (n > 4096)
+#pragma omp parallel for schedule(static) if (n > 2 * parallel_min)
       for (std::size_t i = 0; i < n; ++i) {
         s.x.p[i] = q[i];
         s.v.p[i] = p[i] + dt * a_[i];  // predicted v_{n+1} for velocity-dependent terms

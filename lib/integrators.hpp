@@ -51,6 +51,8 @@ class Integrator {
   // The items were reordered (new i = old perm[i]); internal per-item state follows.
   virtual void permute(const std::vector<Index>& perm) = 0;
   virtual const char* name() const = 0;
+  // OpenMP threads over the items above this many (Numerics::parallel_min).
+  std::size_t parallel_min = 4096;
 };
 
 std::unique_ptr<Integrator> make_integrator(IntegratorKind kind);

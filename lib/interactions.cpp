@@ -46,8 +46,10 @@ void sweep(const NeighborList& nl, const PairBlocks* blocks, std::size_t n,
   };
   if (n_sym > 0) {
     const long nb = static_cast<long>(blocks->count());
+    // Blocks dealt round-robin (static, 1): equal blocks, and measured 2 % above dynamic
+    // scheduling on the 1593-particle plate with 2 threads (bench_solver, interleaved).
     for (long phase = 0; phase < 2; ++phase) {
-#pragma omp parallel for schedule(dynamic, 1) if (n_sym > parallel_min)
+#pragma omp parallel for schedule(static, 1) if (n_sym > parallel_min)
       for (long c = phase; c < nb; c += 2)
         for (std::size_t i = blocks->start[c]; i < std::min(blocks->start[c + 1], n_sym); ++i)
           visit(i, true);
@@ -118,6 +120,7 @@ void velocity_gradient(const PairInputs& in, const NeighborList& nl, const PairP
   // then the correction applied once per particle, as sum V_j (v_j - v_i) (x) (Lc g) =
   // (sum V_j (v_j - v_i) (x) g) Lc^T, and likewise for drho.
   Mat2* Braw = scratch;
+#pragma omp parallel for schedule(static) if (n > p.parallel_min)
   for (std::size_t i = 0; i < n; ++i) {
     L[i].setZero();
     Lc[i].setZero();
@@ -191,6 +194,7 @@ void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairPar
   const double eps_h2 = 0.01 * p.h * p.h;
   const double inv_w_dx = 1.0 / p.w_dx;
   const KernelAt<K> ker(p.h);
+#pragma omp parallel for schedule(static) if (n > p.parallel_min)
   for (std::size_t i = 0; i < n; ++i) {
     a[i].setZero();
     de[i] = 0.0;

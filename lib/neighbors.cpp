@@ -54,7 +54,8 @@ void CellList::build(const std::vector<Vec2>& x, double radius) {
   for (std::size_t i = 0; i < n; ++i) sorted_[fill[key[i]]++] = static_cast<Index>(i);
 }
 
-void CellList::neighbors(const std::vector<Vec2>& x, NeighborList& out) const {
+void CellList::neighbors(const std::vector<Vec2>& x, NeighborList& out,
+                         std::size_t parallel_min) const {
   const std::size_t n = x.size();
   if (n != sorted_.size()) throw std::invalid_argument("CellList: points changed since build()");
   const double r2 = radius_ * radius_;
@@ -80,7 +81,7 @@ void CellList::neighbors(const std::vector<Vec2>& x, NeighborList& out) const {
   };
 
   // Pass 1: counts; pass 2: fill. Each i is written by one thread only.
-#pragma omp parallel for schedule(static) if (n > 4096)
+#pragma omp parallel for schedule(static) if (n > parallel_min)
   for (std::size_t i = 0; i < n; ++i) {
     std::size_t cnt = 0;
     scan(i, [&cnt](Index) { ++cnt; });
@@ -88,7 +89,7 @@ void CellList::neighbors(const std::vector<Vec2>& x, NeighborList& out) const {
   }
   for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
   out.j.resize(out.offset[n]);
-#pragma omp parallel for schedule(static) if (n > 4096)
+#pragma omp parallel for schedule(static) if (n > parallel_min)
   for (std::size_t i = 0; i < n; ++i) {
     Index* dst = out.j.data() + out.offset[i];
     scan(i, [&dst](Index j) { *dst++ = j; });

@@ -40,7 +40,9 @@ class CellList {
   // Bins the points into cells of at least `radius`.
   void build(const std::vector<Vec2>& x, double radius);
   // Gather-form neighbour lists of the points given to build().
-  void neighbors(const std::vector<Vec2>& x, NeighborList& out) const;
+  // OpenMP threads above parallel_min particles.
+  void neighbors(const std::vector<Vec2>& x, NeighborList& out,
+                 std::size_t parallel_min = 4096) const;
   // Particle indices in cell order: a permutation for Particles::permute (locality).
   const std::vector<Index>& cell_order() const { return sorted_; }
   std::size_t cells() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }

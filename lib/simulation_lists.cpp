@@ -34,7 +34,7 @@ void Simulation::Impl::boundary_and_neighbors() {
   if (n_all > a.capacity()) reserve(n_all + platens.count() / 4 + 16);
   platens.regenerate(p, n_real);
   cells.build(p.x, support + skin);
-  cells.neighbors(p.x, nl);
+  cells.neighbors(p.x, nl, setup.numerics.parallel_min);
   build_pair_blocks(nl, n_real, std::max(kPairBlockMin, n_real / kPairBlocks), blocks);
   x_build.assign(p.x.begin(), p.x.end());
   ++builds;

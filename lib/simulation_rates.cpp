@@ -87,6 +87,7 @@ void Simulation::Impl::rates(double tt) {
 
 void Simulation::Impl::volumes() {
   const std::size_t n = p.size();
+#pragma omp parallel for schedule(static) if (n > pp.parallel_min)
   for (std::size_t i = 0; i < n; ++i) vol[i] = p.m[i] / p.rho[i];
 }
 

@@ -81,6 +81,7 @@ void Simulation::Impl::validate_and_init() {
   platens.init(p, n_real, setup.dx, ld, setup.material.rho0);
   init_strength();
   integ = make_integrator(nu.integrator);
+  integ->parallel_min = nu.parallel_min;
   // Room for the virtual particles of the initial selection and a quarter more, so that the
   // step rarely reallocates (boundary_and_neighbors grows it when a selection needs more).
   platens.select(p, n_real, support + skin);
