@@ -39,6 +39,17 @@ inline double monaghan_viscosity(const Vec2& xij, const Vec2& vij, double h, dou
                             1.0 / rhobar, alpha, beta);
 }
 
+// Non-affine (hourglass) viscosity: the linear viscosity above applied, in both directions, to
+// the part of the pair's relative velocity that the particles' velocity gradients L = grad v do
+// not explain, dv_ij = v_ij - (L_i + L_j) x_ij / 2 (zero for every linear velocity field, so a
+// uniform or smoothly varying motion is not damped; an odd-even, zero-energy motion is):
+//   Pi~_ij = -alpha_hg cbar h dv_ij.x_ij / ((r_ij^2 + 0.01 h^2) rhobar).
+// It enters like Pi_ij. dvx = dv_ij.x_ij.
+inline double nonaffine_viscosity(double dvx, double h, double cbar, double inv_den,
+                                  double inv_rhobar, double alpha_hg) {
+  return -alpha_hg * cbar * h * dvx * inv_den * inv_rhobar;
+}
+
 // Artificial heat coefficient q_i [m^2/s].
 double heat_coefficient(double h, double c, double div_v, double g1, double g2);
 

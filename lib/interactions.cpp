@@ -249,7 +249,12 @@ void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairPar
     const double inv_rhobar = 2.0 / (rhoi + rhoj);
     const double pi =
         monaghan_viscosity(vij.dot(xij), p.h, p.c, inv_den, inv_rhobar, p.alpha, p.beta);
-    Vec2 t = -pi * g;
+    double pi_all = pi;
+    if (p.hourglass > 0.0 && ki == Kind::Real && kj == Kind::Real) {
+      const Vec2 dv = vij - 0.5 * ((in.L[i] + in.L[j]) * xij);
+      pi_all += nonaffine_viscosity(dv.dot(xij), p.h, p.c, inv_den, inv_rhobar, p.hourglass);
+    }
+    Vec2 t = -pi_all * g;
     if (p.art_stress) {
       const Mat2 Rij = acc.R + in.R[j];  // zero unless i or j is in tension
       if (Rij != Mat2::Zero()) t += (w * fn) * (Rij * g);

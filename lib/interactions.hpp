@@ -18,10 +18,10 @@
 //   L_i = (grad v)_i = sum_j V_j (v_j - v_i) (x) gradW~_ij        (L_ab = dv_a/dx_b)
 // Pass B (real and virtual particles): momentum and energy,
 //   dv_i/dt = sum_j m_j [ w_ij (sigma_i Lc_i + sigma_j Lc_j) / (rho_i rho_j)
-//                         - Pi_ij I + w_ij f_ij^n (R_i + R_j) ] . grad_i W_ij
+//                         - (Pi_ij + Pi~_ij) I + w_ij f_ij^n (R_i + R_j) ] . grad_i W_ij
 //             (+ type I repulsion, boundary.hpp)
 //   de_i/dt = sigma_i : L_i / rho_i  (stress power, added by the caller)
-//             + 1/2 sum_j m_j v_ij . [ Pi_ij I - w_ij f_ij^n (R_i + R_j) ] . grad_i W_ij
+//             + 1/2 sum_j m_j v_ij . [ (Pi_ij + Pi~_ij) I - w_ij f_ij^n (R_i + R_j) ] . grad_i W_ij
 //             (+ artificial heat)
 // The stress term is the seed's eq. (18), (sigma_i + sigma_j)/(rho_i rho_j), written in the
 // variational form of Bonet & Lok (1999): it is the exact dual of the velocity gradient above,
@@ -32,7 +32,9 @@
 // it a free surface row transmits about half its share of force: a strip of n rows behaves as
 // n - 1 rows). w_ij = D_i D_j (the seed's fracture coefficient: failed particles pass no
 // stress) when damage weighting is on, else 1. Viscosity and artificial stress use the plain,
-// antisymmetric kernel gradient (Monaghan 1992; Gray et al. 2001, eq. 25).
+// antisymmetric kernel gradient (Monaghan 1992; Gray et al. 2001, eq. 25). Pi~_ij, the
+// non-affine (hourglass) viscosity of artificial.hpp, only between real particles and only when
+// Numerics::hourglass > 0 (off by default: not in the seed's method); it reads pass A's L.
 #pragma once
 
 #include "neighbors.hpp"
@@ -49,6 +51,7 @@ struct PairParams {
   double g1 = 0.1, g2 = 1.0;
   bool art_stress = false;
   double art_n = 4.0, w_dx = 1.0;  // f = W(r)/W(dx)
+  double hourglass = 0.0;          // alpha of the non-affine viscosity (artificial.hpp; 0 = off)
   bool correction = false;
   double correction_cap = 2.0;  // largest spectral norm of Lc (see velocity_gradient)
   bool damage_weight = false;
@@ -69,6 +72,7 @@ struct PairInputs {
   const Mat2* R = nullptr;    // artificial stress (pass B, when on)
   const Mat2* Lc = nullptr;   // correction matrices (pass A, when on)
   const double* q = nullptr;  // artificial heat coefficients (pass B, when on)
+  const Mat2* L = nullptr;    // velocity gradients of real particles (pass B, hourglass on)
 };
 
 // What pass A leaves for pass B per list entry (same positions): dW/dr / r and the artificial

@@ -55,6 +55,7 @@ PairInputs Simulation::Impl::inputs() const {
   in.R = R.data();
   in.Lc = Lc.data();
   in.q = qh.data();
+  in.L = L.data();
   return in;
 }
 

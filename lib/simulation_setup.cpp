@@ -38,6 +38,7 @@ void Simulation::Impl::validate_and_init() {
   require(nu.h_over_dx >= 0.5 && nu.h_over_dx <= 4.0, "numerics.h_over_dx", "must lie in [0.5, 4]");
   require(nu.cfl > 0 && nu.cfl <= 1.0, "numerics.cfl", "must lie in (0, 1]");
   require(nu.alpha >= 0 && nu.beta >= 0, "numerics.alpha/beta", "must be >= 0");
+  require(nu.hourglass >= 0 && std::isfinite(nu.hourglass), "numerics.hourglass", "must be >= 0");
   require(nu.dt >= 0, "numerics.dt", "must be >= 0 (0 = from the stability limit)");
   require(nu.damping >= 0, "numerics.damping", "must be >= 0");
   require(nu.skin >= 0 && nu.skin <= 1.0, "numerics.skin", "must lie in [0, 1]");
@@ -65,6 +66,7 @@ void Simulation::Impl::validate_and_init() {
   pp.art_n = nu.artificial_stress_n;
   pp.w_dx = with_kernel_2d(nu.kernel, [&](auto k) { return decltype(k)::W(setup.dx, h); });
   pp.correction = nu.kernel_correction;
+  pp.hourglass = nu.hourglass;
   require(nu.correction_cap >= 1.0, "numerics.correction_cap", "must be >= 1");
   pp.correction_cap = nu.correction_cap;
   pp.damage_weight = setup.material.enable_damage && setup.material.damage_rule == DamageRule::Seed;

@@ -20,6 +20,19 @@ TEST(Artificial, ViscosityZeroForSeparatingPairs) {
   EXPECT_EQ(monaghan_viscosity(xij, Vec2(-1.0, 0.0), h, 2000, 2500, 0, 0), 0.0);
 }
 
+TEST(Artificial, NonaffineViscosityActsBothWaysOnTheUnexplainedMotion) {
+  // Pi~ = -alpha_hg c h dv.x / ((r^2 + 0.01 h^2) rhobar): zero when the gradients explain the
+  // pair's motion (dv.x = 0), repulsive (> 0) for an unexplained approach, attractive for an
+  // unexplained separation, linear in dv.x and in alpha_hg.
+  const double h = 1.2e-3, inv_den = 1.0 / (1.25e-6 + 0.01 * h * h), inv_rho = 1.0 / 2500;
+  EXPECT_EQ(nonaffine_viscosity(0.0, h, 2000, inv_den, inv_rho, 1.0), 0.0);
+  const double in = nonaffine_viscosity(-1e-3, h, 2000, inv_den, inv_rho, 1.0);
+  EXPECT_GT(in, 0.0);
+  EXPECT_DOUBLE_EQ(nonaffine_viscosity(1e-3, h, 2000, inv_den, inv_rho, 1.0), -in);
+  EXPECT_DOUBLE_EQ(nonaffine_viscosity(-1e-3, h, 2000, inv_den, inv_rho, 2.0), 2.0 * in);
+  EXPECT_NEAR(in, 2000 * h * 1e-3 * inv_den * inv_rho, 1e-12 * in);
+}
+
 TEST(Artificial, HeatCoefficient) {
   EXPECT_NEAR(heat_coefficient(1e-3, 2000, -50.0, 0.1, 1.0), 0.1 * 1e-3 * 2000 + 1e-6 * 50, 1e-15);
 }

@@ -118,6 +118,45 @@ TEST(Solver, ViscosityDampsApproachingPairsOnly) {
   EXPECT_NEAR(d.kinetic_energy + d.internal_energy, ke0, 2e-2 * ke0);
 }
 
+TEST(Solver, HourglassViscosityLeavesAffineMotionAndDampsOddEvenRows) {
+  // Numerics::hourglass (artificial.hpp: viscosity on the part of v_ij that L_i, L_j do not
+  // explain). Affine motion v = A x: with the corrected gradient L is exact, so the step is
+  // the same with and without it. Rows moving alternately up and down (v_y = V (-1)^row: no
+  // interior strain, SPH's zero-energy motion): the standard viscosity is off, and only the
+  // hourglass term takes the kinetic energy out.
+  auto run = [](bool affine, double hg, long steps) {
+    sphrock::Setup s = block(12, 12);
+    s.numerics.correction_cap = 10.0;
+    s.numerics.alpha = s.numerics.beta = 0.0;
+    s.numerics.artificial_stress = false;
+    s.numerics.artificial_heat = false;
+    s.numerics.hourglass = hg;
+    Mat2 A;
+    A << 10.0, 4.0, -2.0, -6.0;
+    for (std::size_t i = 0; i < s.particles.size(); ++i) {
+      const Vec2& x = s.particles.x[i];
+      const long row = std::lround(x.y() / s.dx - 0.5);
+      s.particles.v[i] = affine ? Vec2(A * x) : Vec2(0.0, row % 2 == 0 ? 0.05 : -0.05);
+    }
+    Simulation sim(s);
+    sim.run(steps);
+    return std::make_pair(sim.report(), sim.particles().v);
+  };
+  const auto a0 = run(true, 0.0, 1), a1 = run(true, 1.0, 1);
+  double dv = 0.0, vmax = 0.0;
+  for (std::size_t i = 0; i < a0.second.size(); ++i) {
+    dv = std::max(dv, (a0.second[i] - a1.second[i]).norm());
+    vmax = std::max(vmax, a0.second[i].norm());
+  }
+  EXPECT_LT(dv, 1e-10 * vmax) << "the hourglass term acted on affine motion";
+  const StepReport z0 = run(false, 0.0, 200).first, z1 = run(false, 1.0, 200).first;
+  // Without it no energy leaves the motion (nothing dissipates); with it nearly all of it does.
+  const double ke0 = 0.5 * 144 * (2500 * 1e-6) * 0.05 * 0.05;  // 144 particles of 2.5e-3 kg
+  const double e0 = z0.kinetic_energy + z0.strain_energy, e1 = z1.kinetic_energy + z1.strain_energy;
+  EXPECT_GT(e0, 0.95 * ke0) << "energy lost without any damping term";
+  EXPECT_LT(e1, 0.1 * e0) << "odd-even rows not damped";
+}
+
 TEST(Solver, IntegratorsAgreeOnAVibratingBlock) {
   // A pre-compressed free block springs open: kinetic energy after 150 steps, leapfrog and
   // odeint velocity Verlet, within 1 % of each other.

@@ -57,15 +57,20 @@ constexpr double kT_pysph = 0.29;  // PySPH 1.0b1 on its own set-up (REFERENCES.
 // Study overrides (0 = the set-up's value): h / dx and the artificial-stress epsilon.
 struct Study {
   double h_over_dx = 0.0, eps = -1.0;
+  double alpha = -1.0, cap = -1.0, hourglass = -1.0;  // viscosity alpha (= beta), cap, alpha_hg
+  bool correction = true;
   double vf = analytic::OscillatingPlate().Vf;  // V_f (Gray et al.'s 0.05)
 };
 
 void run_case(Results& res, KernelKind kernel, double dx, double periods, bool quick,
               const Study& st) {
   const std::string tag = kernel_name(kernel);
-  verify::PlateProblem pb = verify::oscillating_plate(dx, kernel, true, st.vf);
+  verify::PlateProblem pb = verify::oscillating_plate(dx, kernel, st.correction, st.vf);
   if (st.h_over_dx > 0) pb.setup.numerics.h_over_dx = st.h_over_dx;
   if (st.eps >= 0) pb.setup.numerics.artificial_stress_eps = st.eps;
+  if (st.alpha >= 0) pb.setup.numerics.alpha = pb.setup.numerics.beta = st.alpha;
+  if (st.cap > 0) pb.setup.numerics.correction_cap = st.cap;
+  if (st.hourglass >= 0) pb.setup.numerics.hourglass = st.hourglass;
   Simulation sim(pb.setup);
 
   std::vector<double> ts, uy;
@@ -139,6 +144,14 @@ int main(int argc, char** argv) {
   Study st;  // --h-over-dx H, --artificial-stress-eps E: studies only (the records say so)
   st.h_over_dx = std::stod(option_value(argc, argv, "--h-over-dx", "0"));
   st.eps = std::stod(option_value(argc, argv, "--artificial-stress-eps", "-1"));
+  st.alpha = std::stod(option_value(argc, argv, "--alpha", "-1"));
+  st.cap = std::stod(option_value(argc, argv, "--correction-cap", "-1"));
+  st.hourglass = std::stod(option_value(argc, argv, "--hourglass", "-1"));
+  if (st.hourglass >= 0) res.meta("study_hourglass", std::to_string(st.hourglass));
+  st.correction = !has_flag(argc, argv, "--no-correction");
+  if (st.alpha >= 0) res.meta("study_alpha_beta", std::to_string(st.alpha));
+  if (st.cap > 0) res.meta("study_correction_cap", std::to_string(st.cap));
+  if (!st.correction) res.meta("study_correction", "off");
   const std::string vf = option_value(argc, argv, "--vf", "");
   if (!vf.empty()) res.meta("study_vf", vf), st.vf = std::stod(vf);
   if (st.h_over_dx > 0) res.meta("study_h_over_dx", std::to_string(st.h_over_dx));
