@@ -19,6 +19,10 @@
 //          shear deformation and rotary inertia (plate_problem.hpp; the clamp is rigid in both);
 //          the self-convergence order from the three finest periods is reported beside it.
 //          H/dx = 10 is the set-up of verify_oscillating_plate (Gray et al.'s dx = 2 mm).
+//   plate_linear  the same plate at small amplitude (V_f = 0.002) without artificial stress
+//          and with the hourglass viscosity, H/dx = 8, 10, 12, 16 (full runs only): the
+//          discretisation error without the artificial stress's softening and the large
+//          swing's hardening (see verify_oscillating_plate's notes).
 // What it should show: the errors and fitted orders (reported, not judged: only the Kirsch
 // order is a target); in quick mode, guards on what the coarse runs reach.
 #include "convergence.hpp"
@@ -63,9 +67,18 @@ double bar_error(int nx, bool corr, long& steps) {
   return std::abs(syy / n - ref) / std::abs(ref);
 }
 
-double plate_period(int ny, bool corr, long& steps) {
+// linear: the plate at small amplitude (V_f = 0.002, tip amplitude about 2.4 dx at H/dx = 10)
+// without artificial stress, which it does not need there, and with the hourglass viscosity
+// (artificial.hpp) against the odd-even rows that otherwise grow with H/dx (smallest pair
+// distance 0.88 dx at H/dx = 16): the discretisation error alone.
+double plate_period(int ny, bool corr, long& steps, bool linear = false) {
   const analytic::OscillatingPlate op;
-  const verify::PlateProblem pb = verify::oscillating_plate(op.H / ny, kPlateKernel, corr);
+  verify::PlateProblem pb =
+      verify::oscillating_plate(op.H / ny, kPlateKernel, corr, linear ? 0.002 : op.Vf);
+  if (linear) {
+    pb.setup.numerics.artificial_stress = false;
+    pb.setup.numerics.hourglass = 1.0;
+  }
   Simulation sim(pb.setup);
   // First zero crossing of the tip displacement after t = 0: about T/2 (T up to 1.6 T_thin).
   std::vector<double> z{0.0};
@@ -162,6 +175,29 @@ int main(int argc, char** argv) {
     }
     bars.push_back(tb);
     plates.push_back(tp);
+  }
+  if (!quick) {
+    // The linear plate (see plate_period): corrected, H/dx = 8 .. 16.
+    ConvergenceTable tl("plate_linear", "dx/H", "|T - T_ref| / T_ref");
+    for (int n : {8, 10, 12, 16}) {
+      long steps = 0;
+      const double T = plate_period(n, true, steps, true);
+      std::printf("plate linear H/dx %d: period %.4f s (%ld steps)\n", n, T, steps);
+      std::fflush(stdout);
+      tl.add(1.0 / n, std::abs(T - T_ref) / T_ref);
+      r.info("plate_linear/period_H_over_dx_" + std::to_string(n), T, "s").note =
+          "V_f 0.002, no artificial stress, hourglass viscosity 1";
+    }
+    std::printf("%s", tl.text().c_str());
+    try {
+      const ConvergenceFit fl = tl.fit();
+      r.info("plate_linear/order_vs_timoshenko", fl.order, "-").note =
+          "+- " + std::to_string(fl.order_stderr) +
+          "; the discretisation error alone (small amplitude, no artificial stress)";
+    } catch (const std::invalid_argument& e) {
+      r.info("plate_linear/order_vs_timoshenko", std::nan(""), "-").note = e.what();
+    }
+    plates.push_back(tl);
   }
   write_convergence_csv(dir + "/convergence_bar_series.csv",
                         "Bar compression: relative s_yy error against dx / W", bars);
