@@ -2,6 +2,7 @@
 // correction, artificial viscosity), the integrators compared on one SPH run, the stability
 // limit refusal and the numerical-failure messages (lib/simulation and the pair loops).
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <limits>
@@ -155,6 +156,34 @@ TEST(Solver, HourglassViscosityLeavesAffineMotionAndDampsOddEvenRows) {
   const double e0 = z0.kinetic_energy + z0.strain_energy, e1 = z1.kinetic_energy + z1.strain_energy;
   EXPECT_GT(e0, 0.95 * ke0) << "energy lost without any damping term";
   EXPECT_LT(e1, 0.1 * e0) << "odd-even rows not damped";
+}
+
+TEST(Solver, StepsAreTheSameWithOneAndTwoThreads) {
+  // Every stage threaded (parallel_min 0): the pair blocks, the leapfrog update, the list
+  // build and the report's chunked sums give the same bits with 1 and 2 threads, platens,
+  // damage and a reorder included.
+  auto run = [](int threads) {
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    sphrock::Setup s = block(16, 24);
+    s.loading.platens = true;
+    s.loading.velocity = 0.5;
+    s.material.enable_damage = true;
+    s.numerics.parallel_min = 0;
+    s.numerics.reorder_every = 10;
+    Simulation sim(s);
+    sim.run(40);
+    omp_set_num_threads(saved);
+    return std::make_pair(sim.report(), sim.particles().x);
+  };
+  const auto a = run(1), b = run(2);
+  EXPECT_EQ(a.first.kinetic_energy, b.first.kinetic_energy);
+  EXPECT_EQ(a.first.strain_energy, b.first.strain_energy);
+  EXPECT_EQ(a.first.force_top, b.first.force_top);
+  EXPECT_EQ(a.first.min_pair_distance, b.first.min_pair_distance);
+  ASSERT_EQ(a.second.size(), b.second.size());
+  for (std::size_t i = 0; i < a.second.size(); ++i) ASSERT_EQ(a.second[i], b.second[i]) << i;
+  EXPECT_GT(a.first.kinetic_energy, 0.0);
 }
 
 TEST(Solver, IntegratorsAgreeOnAVibratingBlock) {

@@ -7,7 +7,7 @@
 //
 // Run:   build/verification/verify_oscillating_plate [--quick] [--out DIR] [--periods P]
 //        [--kernel quintic|cubic] [--h-over-dx H] [--artificial-stress-eps E] [--vf V] [--dx D]
-//        (studies)
+//        [--hourglass A] [--alpha A] [--correction-cap C] [--no-correction] (studies)
 // Shows: the period (twice the mean spacing of the zero crossings of the tip's mean vertical
 //        displacement) within 5 % of the reference, with the quintic and with the cubic kernel,
 //        and closer to it than PySPH 1.0b1 on its own set-up (about 0.29 s, measured here,
@@ -33,7 +33,25 @@
 //          0.05 (0.15: smallest pair distance 0.24 dx; 0.2: 0.2793 s, 0.70 dx);
 //        - amplitude: V_f = 0.01 / 0.025 / 0.05 (first amplitudes 0.025 / 0.061 / 0.114 m, up to
 //          0.57 L) give 0.2803 / 0.2787 / 0.2767 s: the large swing shortens the period a little
-//          (the nonlinear cantilever hardens), so it hides part of the excess rather than adds.
+//          (the nonlinear cantilever hardens), so it hides part of the excess rather than adds;
+//        - the discretisation alone (V_f = 0.002, --artificial-stress-eps 0 --periods 0.7,
+//          twice the first crossing): 0.2786 / 0.2712 / 0.2676 / 0.2770 s at H/dx = 8 / 10 / 12
+//          / 16 (--dx 0.0025 / 0.002 / 0.0016667 / 0.00125): the finest goes back up as odd-even
+//          rows grow (smallest pair distance 0.994 / 0.991 / 0.961 / 0.882 dx). With
+//          --hourglass 1 (artificial.hpp) they stay near dx (0.994 / 0.994 / 0.994 / 0.991 dx)
+//          and the period converges (verify_convergence's plate_linear series, the same runs):
+//          0.2785 / 0.2711 / 0.2669 / 0.2627 s, +8.6 / 5.7 / 4.1 / 2.4 %, fitted order 1.83;
+//        - other switches at V_f = 0.002, eps 0, H/dx = 10, 1.6 periods: --no-correction 0.2909 s
+//          (PySPH's 0.29 s); --alpha 0.5 / 0.2 (viscosity alpha = beta) 0.2755 / 0.2872 s, the
+//          odd-even rows growing (0.92 / 0.90 dx), --alpha 0 clumps (t = 0.074 s);
+//          --correction-cap 4 unchanged (0.2712 s);
+//        - at V_f = 0.05 the hourglass term does not shorten the period: --hourglass 1 gives
+//          0.2763 s (2.1 periods; smallest pair distance 0.85 dx against 0.65 dx without), with
+//          eps 0.2 0.2760 s (0.82 dx), and eps 0.1 / 0.05 still clump (t = 0.25 / 0.059 s); at
+//          H/dx = 16 (--dx 0.00125 --periods 1.1 --hourglass 1) 0.2699 s (+5.2 %) but the
+//          tensile instability comes back (0.47 dx), and eps 0.2 fails there (t = 0.086 s).
+//          The large-amplitude plate needs Gray et al.'s artificial stress, and its softening
+//          stays: the 5 % target is not reached at either resolution.
 // --quick: dx = 4 mm (5 rows), 0.8 of a period, a regression guard only (the half period from
 //        the first zero crossing, bounded by what that resolution reached, and the pair distance);
 //        full: dx = 2 mm, 5.6 periods, judged against the targets above.
