@@ -106,6 +106,8 @@ void read_numerics(CaseReader& r, CaseConfig& c) {
   n.alpha = s.number("viscosity_alpha", n.alpha, Range::non_negative());
   n.beta = s.number("viscosity_beta", n.beta, Range::non_negative());
   n.hourglass = s.number("hourglass_alpha", n.hourglass, Range::non_negative());
+  n.hourglass_stiffness =
+      s.number("hourglass_stiffness", n.hourglass_stiffness, Range::non_negative());
   n.heat_g1 = s.number("heat_g1", n.heat_g1, Range::non_negative());
   n.heat_g2 = s.number("heat_g2", n.heat_g2, Range::non_negative());
   n.artificial_stress = s.boolean("artificial_stress", n.artificial_stress);

@@ -14,8 +14,10 @@
 // the accumulator's trip through memory cost about a third of the pass.
 #if defined(__GNUC__)
 #define SPHROCK_INLINE __attribute__((always_inline))
+#define SPHROCK_NOINLINE __attribute__((noinline))
 #else
 #define SPHROCK_INLINE
+#define SPHROCK_NOINLINE
 #endif
 
 namespace sphrock {
@@ -187,6 +189,31 @@ void velocity_gradient(const PairInputs& in, const NeighborList& nl, const PairP
 }
 
 template <class K>
+void displacement_gradient(const PairInputs& in, const NeighborList& nl, const PairParams& p,
+                           std::size_t n, const Mat2* Lc, Mat2* H) {
+  const double rs2 = p.support * p.support;
+  const KernelAt<K> ker(p.h);
+#pragma omp parallel for schedule(static) if (n > p.parallel_min)
+  for (std::size_t i = 0; i < n; ++i) {
+    Mat2 S = Mat2::Zero();
+    if (in.kind[i] == Kind::Real) {
+      const Vec2 ui = in.x[i] - in.x0[i];
+      for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
+        const std::size_t j = nl.j[k];
+        if (in.kind[j] != Kind::Real) continue;
+        const Vec2 xij = in.x[i] - in.x[j];
+        const double r2 = xij.squaredNorm();
+        if (r2 >= rs2 || r2 == 0.0) continue;
+        const double r = std::sqrt(r2);
+        const Vec2 g = (ker.dWdr(r) / r) * xij;
+        S.noalias() += (in.V[j] * (Vec2(in.x[j] - in.x0[j]) - ui)) * g.transpose();
+      }
+    }
+    H[i] = S * Lc[i].transpose();
+  }
+}
+
+template <class K>
 void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairParams& p,
                      std::size_t n, Vec2* a, double* de, const PairKernel* pk, std::size_t n_pk,
                      const PairBlocks* blocks) {
@@ -204,6 +231,26 @@ void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairPar
         Vec2::Zero(), 0.0,     in.x[i],   in.v[i], in.Q[i], p.art_stress ? in.R[i] : Mat2::Zero(),
         in.V[i],      in.m[i], in.rho[i], in.D[i], in.e[i], p.heat ? in.q[i] : 0.0,
         in.kind[i]};
+  };
+  // The hourglass viscosity and stiffness between real particles (artificial.hpp), in the units
+  // of the pair term t; kept out of line, as they are off by default.
+  const bool hourglass = p.hourglass > 0.0 || p.hg_stiffness > 0.0;
+  auto hourglass_term = [&](std::size_t i, std::size_t j, const Vec2& xij, const Vec2& vij,
+                            double r2) SPHROCK_NOINLINE {
+    const double r = std::sqrt(r2), dw_r = ker.dWdr(r) / r;
+    const double inv_den = 1.0 / (r2 + eps_h2), inv_rhobar = 2.0 / (in.rho[i] + in.rho[j]);
+    Vec2 t = Vec2::Zero();
+    if (p.hourglass > 0.0) {
+      const Vec2 dv = vij - 0.5 * ((in.L[i] + in.L[j]) * xij);
+      t -=
+          nonaffine_viscosity(dv.dot(xij), p.h, p.c, inv_den, inv_rhobar, p.hourglass) * dw_r * xij;
+    }
+    if (p.hg_stiffness > 0.0) {
+      const Vec2 uij = Vec2(in.x[i] - in.x0[i]) - Vec2(in.x[j] - in.x0[j]);
+      const Vec2 d = uij - 0.5 * ((in.H[i] + in.H[j]) * xij);
+      t += nonaffine_stiffness(d, xij, r2, ker.W(r), p.hg_stiffness, p.E) / (in.rho[i] * in.rho[j]);
+    }
+    return t;
   };
   auto pair = [&](AccB& acc, std::size_t i, std::size_t k, std::size_t j, bool sym) SPHROCK_INLINE {
     const Kind ki = acc.kind, kj = in.kind[j];
@@ -249,12 +296,8 @@ void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairPar
     const double inv_rhobar = 2.0 / (rhoi + rhoj);
     const double pi =
         monaghan_viscosity(vij.dot(xij), p.h, p.c, inv_den, inv_rhobar, p.alpha, p.beta);
-    double pi_all = pi;
-    if (p.hourglass > 0.0 && ki == Kind::Real && kj == Kind::Real) {
-      const Vec2 dv = vij - 0.5 * ((in.L[i] + in.L[j]) * xij);
-      pi_all += nonaffine_viscosity(dv.dot(xij), p.h, p.c, inv_den, inv_rhobar, p.hourglass);
-    }
-    Vec2 t = -pi_all * g;
+    Vec2 t = -pi * g;
+    if (hourglass && ki == Kind::Real && kj == Kind::Real) t += hourglass_term(i, j, xij, vij, r2);
     if (p.art_stress) {
       const Mat2 Rij = acc.R + in.R[j];  // zero unless i or j is in tension
       if (Rij != Mat2::Zero()) t += (w * fn) * (Rij * g);
@@ -279,6 +322,8 @@ void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairPar
 }
 
 #define SPHROCK_INSTANTIATE(K)                                                                  \
+  template void displacement_gradient<K>(const PairInputs&, const NeighborList&,                \
+                                         const PairParams&, std::size_t, const Mat2*, Mat2*);   \
   template void velocity_gradient<K>(const PairInputs&, const NeighborList&, const PairParams&, \
                                      std::size_t, Mat2*, double*, double*, double*, Mat2*,      \
                                      PairKernel*, const PairBlocks*, Mat2*);                    \

@@ -19,6 +19,7 @@
 // Pass B (real and virtual particles): momentum and energy,
 //   dv_i/dt = sum_j m_j [ w_ij (sigma_i Lc_i + sigma_j Lc_j) / (rho_i rho_j)
 //                         - (Pi_ij + Pi~_ij) I + w_ij f_ij^n (R_i + R_j) ] . grad_i W_ij
+//             (+ F~_ij / (m_i m_j), the non-affine stiffness, when on)
 //             (+ type I repulsion, boundary.hpp)
 //   de_i/dt = sigma_i : L_i / rho_i  (stress power, added by the caller)
 //             + 1/2 sum_j m_j v_ij . [ (Pi_ij + Pi~_ij) I - w_ij f_ij^n (R_i + R_j) ] . grad_i W_ij
@@ -35,6 +36,9 @@
 // antisymmetric kernel gradient (Monaghan 1992; Gray et al. 2001, eq. 25). Pi~_ij, the
 // non-affine (hourglass) viscosity of artificial.hpp, only between real particles and only when
 // Numerics::hourglass > 0 (off by default: not in the seed's method); it reads pass A's L.
+// With Numerics::hourglass_stiffness > 0 the pair term also holds the non-affine stiffness of
+// artificial.hpp (divided by rho_i rho_j), which reads the displacement gradients H of
+// displacement_gradient below; its work enters de like the viscosity's.
 #pragma once
 
 #include "neighbors.hpp"
@@ -52,6 +56,7 @@ struct PairParams {
   bool art_stress = false;
   double art_n = 4.0, w_dx = 1.0;  // f = W(r)/W(dx)
   double hourglass = 0.0;          // alpha of the non-affine viscosity (artificial.hpp; 0 = off)
+  double hg_stiffness = 0.0, E = 0.0;  // gamma of the non-affine stiffness (0 = off), E [Pa]
   bool correction = false;
   double correction_cap = 2.0;  // largest spectral norm of Lc (see velocity_gradient)
   bool damage_weight = false;
@@ -73,6 +78,8 @@ struct PairInputs {
   const Mat2* Lc = nullptr;   // correction matrices (pass A, when on)
   const double* q = nullptr;  // artificial heat coefficients (pass B, when on)
   const Mat2* L = nullptr;    // velocity gradients of real particles (pass B, hourglass on)
+  const Vec2* x0 = nullptr;   // reference positions (hourglass stiffness on)
+  Mat2* H = nullptr;          // displacement gradients, written by pass A, read by pass B (same)
 };
 
 // What pass A leaves for pass B per list entry (same positions): dW/dr / r and the artificial
@@ -91,6 +98,13 @@ void velocity_gradient(const PairInputs& in, const NeighborList& nl, const PairP
                        std::size_t n, Mat2* L, double* drho, double* divv, double* nearest,
                        Mat2* Lc, PairKernel* pk = nullptr, const PairBlocks* blocks = nullptr,
                        Mat2* scratch = nullptr);
+
+// For the hourglass stiffness (PairParams::hg_stiffness > 0): the displacement gradients
+// H_i = sum_j V_j (u_j - u_i) (x) Lc_i grad_i W_ij, u = x - x0, over real pairs, for i < n
+// (gather form; Lc from pass A of the same evaluation).
+template <class K>
+void displacement_gradient(const PairInputs& in, const NeighborList& nl, const PairParams& p,
+                           std::size_t n, const Mat2* Lc, Mat2* H);
 
 // Pass B for i < n (all particles whose force is wanted: real ones and the platens' virtual ones).
 // pk: pass A's PairKernel per entry at the same positions, valid for i < n_pk (the kernel and

@@ -142,7 +142,8 @@ std::size_t Simulation::current_index(Index s) const {
 std::size_t Simulation::bytes() const {
   const Impl& m = *impl_;
   std::size_t b = m.p.bytes() + m.nl.bytes() + m.cells.bytes();
-  b += (m.L.capacity() + m.Lc.capacity() + m.Q.capacity() + m.R.capacity() + m.dsigma.capacity()) *
+  b += (m.L.capacity() + m.Lc.capacity() + m.Q.capacity() + m.R.capacity() + m.dsigma.capacity() +
+        m.Hu.capacity()) *
        sizeof(Mat2);
   b += (m.drho.capacity() + m.divv.capacity() + m.qh.capacity() + m.nearest.capacity() +
         m.dszz.capacity() + m.de.capacity() + m.vol.capacity()) *

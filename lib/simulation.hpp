@@ -48,6 +48,7 @@ struct Numerics {
   double dt = 0.0;                      // fixed step [s]; 0 = from the stability limit
   double alpha = 1.0, beta = 1.0;       // Monaghan artificial viscosity
   double hourglass = 0.0;               // non-affine viscosity alpha_hg (artificial.hpp); 0 = off
+  double hourglass_stiffness = 0.0;     // non-affine stiffness gamma (artificial.hpp); 0 = off
   double heat_g1 = 0.1, heat_g2 = 1.0;  // artificial heat (Monaghan 1992 / Libersky form)
   bool artificial_stress = true;        // Monaghan 2000 / Gray et al. 2001
   double artificial_stress_eps = 0.3;

@@ -34,6 +34,7 @@ struct Simulation::Impl {
   long builds = 0, last_reorder = 0;
   // Work arrays (per particle, real first).
   std::vector<Mat2> L, Lc, Q, R, dsigma;
+  std::vector<Mat2> Hu;  // displacement gradients (hourglass stiffness only)
   std::vector<double> drho, divv, qh, nearest, dszz, de, vol;
   std::vector<Vec2> a;
   std::vector<PairKernel> pk;  // pass A's kernel values per list entry, reused by pass B
@@ -107,7 +108,7 @@ struct Simulation::Impl {
 
   StateView view();
 
-  PairInputs inputs() const;
+  PairInputs inputs();
 
   // Rates at the state now in the arrays, at time tt: density and strain rate, stress rate,
   // internal force with artificial viscosity, stress and heat (stages 4, 6, 7 of Figure 3).

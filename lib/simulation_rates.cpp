@@ -41,7 +41,7 @@ StateView Simulation::Impl::view() {
   return s;
 }
 
-PairInputs Simulation::Impl::inputs() const {
+PairInputs Simulation::Impl::inputs() {
   PairInputs in;
   in.x = p.x.data();
   in.v = p.v.data();
@@ -56,6 +56,8 @@ PairInputs Simulation::Impl::inputs() const {
   in.Lc = Lc.data();
   in.q = qh.data();
   in.L = L.data();
+  in.x0 = p.x0.data();
+  in.H = pp.hg_stiffness > 0 ? Hu.data() : nullptr;
   return in;
 }
 
@@ -71,6 +73,10 @@ void Simulation::Impl::rates(double tt) {
                          Lc.data(), pk.data(), &blocks, Q.data());  // Q: scratch here
   });
   update_lc_max();
+  if (pp.hg_stiffness > 0)
+    with_kernel_2d(kk, [&](auto k) {
+      displacement_gradient<decltype(k)>(in, nl, pp, n_real, Lc.data(), Hu.data());
+    });
   platens.for_each_mirror([&](std::size_t g, Index src) {
     divv[n_real + g] = divv[src];
     const Mat2& M = Lc[src];  // the mirror image of the source's correction matrix

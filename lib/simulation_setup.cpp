@@ -39,6 +39,8 @@ void Simulation::Impl::validate_and_init() {
   require(nu.cfl > 0 && nu.cfl <= 1.0, "numerics.cfl", "must lie in (0, 1]");
   require(nu.alpha >= 0 && nu.beta >= 0, "numerics.alpha/beta", "must be >= 0");
   require(nu.hourglass >= 0 && std::isfinite(nu.hourglass), "numerics.hourglass", "must be >= 0");
+  require(nu.hourglass_stiffness >= 0 && std::isfinite(nu.hourglass_stiffness),
+          "numerics.hourglass_stiffness", "must be >= 0");
   require(nu.dt >= 0, "numerics.dt", "must be >= 0 (0 = from the stability limit)");
   require(nu.damping >= 0, "numerics.damping", "must be >= 0");
   require(nu.skin >= 0 && nu.skin <= 1.0, "numerics.skin", "must lie in [0, 1]");
@@ -67,6 +69,8 @@ void Simulation::Impl::validate_and_init() {
   pp.w_dx = with_kernel_2d(nu.kernel, [&](auto k) { return decltype(k)::W(setup.dx, h); });
   pp.correction = nu.kernel_correction;
   pp.hourglass = nu.hourglass;
+  pp.hg_stiffness = nu.hourglass_stiffness;
+  pp.E = setup.material.E;
   require(nu.correction_cap >= 1.0, "numerics.correction_cap", "must be >= 1");
   pp.correction_cap = nu.correction_cap;
   pp.damage_weight = setup.material.enable_damage && setup.material.damage_rule == DamageRule::Seed;
@@ -156,6 +160,7 @@ void Simulation::Impl::size_work() {
   const std::size_t n = p.size();
   if (n > a.capacity()) reserve(n + (n - n_real) / 4 + 16);
   for (auto* v : {&L, &Lc, &Q, &R, &dsigma}) v->resize(n, Mat2::Zero());
+  Hu.resize(pp.hg_stiffness > 0 ? n : 0, Mat2::Zero());
   for (auto* v : {&drho, &divv, &qh, &nearest, &dszz, &de, &vol}) v->resize(n, 0.0);
   a.resize(n, Vec2::Zero());
   pk.resize(nl.pairs());

@@ -158,6 +158,47 @@ TEST(Solver, HourglassViscosityLeavesAffineMotionAndDampsOddEvenRows) {
   EXPECT_LT(e1, 0.1 * e0) << "odd-even rows not damped";
 }
 
+TEST(Solver, HourglassStiffnessIgnoresAffineDisplacementAndRestoresOddEvenRows) {
+  // Numerics::hourglass_stiffness (artificial.hpp: a central spring on the pair displacement
+  // that the displacement gradients do not explain). Particles displaced from x0 with no
+  // stress and no velocity: an affine displacement (stretch, shear and a rotation) gets no
+  // force from it; rows displaced alternately up and down get pushed back, and only with it.
+  auto first_velocity = [](bool affine, double gamma) {
+    sphrock::Setup s = block(12, 12);
+    s.numerics.correction_cap = 10.0;
+    s.numerics.alpha = s.numerics.beta = 0.0;
+    s.numerics.artificial_stress = false;
+    s.numerics.hourglass_stiffness = gamma;
+    Mat2 A;
+    A << 0.02, 0.01, -0.015, -0.01;
+    for (std::size_t i = 0; i < s.particles.size(); ++i) {
+      const Vec2 x0 = s.particles.x0[i];
+      const long row = std::lround(x0.y() / s.dx - 0.5);
+      s.particles.x[i] =
+          affine ? Vec2(x0 + A * x0) : Vec2(x0 + Vec2(0.0, (row % 2 == 0 ? 0.01 : -0.01) * s.dx));
+    }
+    Simulation sim(s);
+    sim.step();
+    std::vector<double> vy(sim.real_count());
+    double vmax = 0.0;
+    for (std::size_t i = 0; i < sim.real_count(); ++i) {
+      const Vec2 x0 = sim.particles().x0[i];
+      const long row = std::lround(x0.y() / s.dx - 0.5);
+      vy[i] = sim.particles().v[i].y() * (row % 2 == 0 ? 1.0 : -1.0);  // along the row's offset
+      vmax = std::max(vmax, sim.particles().v[i].norm());
+    }
+    return std::make_pair(vmax, vy);
+  };
+  // No stress anywhere: the affine case moves only through the hourglass term, if at all.
+  EXPECT_LT(first_velocity(true, 10.0).first, 1e-12) << "affine displacement was resisted";
+  EXPECT_EQ(first_velocity(false, 0.0).first, 0.0);
+  const auto oe = first_velocity(false, 10.0);
+  EXPECT_GT(oe.first, 0.0);
+  std::size_t back = 0;
+  for (double v : oe.second) back += v < 0.0;
+  EXPECT_GT(back, oe.second.size() * 9 / 10) << "odd-even rows not pushed back";
+}
+
 TEST(Solver, StepsAreTheSameWithOneAndTwoThreads) {
   // Every stage threaded (parallel_min 0): the pair blocks, the leapfrog update, the list
   // build and the report's chunked sums give the same bits with 1 and 2 threads, platens,

@@ -22,7 +22,10 @@
 //   plate_linear  the same plate at small amplitude (V_f = 0.002) without artificial stress
 //          and with the hourglass viscosity, H/dx = 8, 10, 12, 16 (full runs only): the
 //          discretisation error without the artificial stress's softening and the large
-//          swing's hardening (see verify_oscillating_plate's notes).
+//          swing's hardening (see verify_oscillating_plate's notes); most of it comes from
+//          SPH's low-energy (hourglass) modes: plate_linear_hourglass_stiffness_10 adds the
+//          hourglass stiffness (gamma = 10) at the same resolutions, and gamma = 2 and 20 at
+//          H/dx = 10 show how much the period at one resolution depends on gamma.
 // What it should show: the errors and fitted orders (reported, not judged: only the Kirsch
 // order is a target); in quick mode, guards on what the coarse runs reach.
 #include "convergence.hpp"
@@ -70,14 +73,15 @@ double bar_error(int nx, bool corr, long& steps) {
 // linear: the plate at small amplitude (V_f = 0.002, tip amplitude about 2.4 dx at H/dx = 10)
 // without artificial stress, which it does not need there, and with the hourglass viscosity
 // (artificial.hpp) against the odd-even rows that otherwise grow with H/dx (smallest pair
-// distance 0.88 dx at H/dx = 16): the discretisation error alone.
-double plate_period(int ny, bool corr, long& steps, bool linear = false) {
+// distance 0.88 dx at H/dx = 16); gamma > 0 adds the hourglass stiffness (artificial.hpp).
+double plate_period(int ny, bool corr, long& steps, bool linear = false, double gamma = 0.0) {
   const analytic::OscillatingPlate op;
   verify::PlateProblem pb =
       verify::oscillating_plate(op.H / ny, kPlateKernel, corr, linear ? 0.002 : op.Vf);
   if (linear) {
     pb.setup.numerics.artificial_stress = false;
     pb.setup.numerics.hourglass = 1.0;
+    pb.setup.numerics.hourglass_stiffness = gamma;
   }
   Simulation sim(pb.setup);
   // First zero crossing of the tip displacement after t = 0: about T/2 (T up to 1.6 T_thin).
@@ -198,6 +202,39 @@ int main(int argc, char** argv) {
       r.info("plate_linear/order_vs_timoshenko", std::nan(""), "-").note = e.what();
     }
     plates.push_back(tl);
+    // The same with the hourglass stiffness: gamma = 10 at H/dx = 8, 10, 12, 16, and its
+    // sensitivity to gamma at H/dx = 10 (the stabilisation is consistent, so its effect falls
+    // with dx, but at a given dx the period depends on gamma).
+    ConvergenceTable tg("plate_linear_hourglass_stiffness_10", "dx/H", "|T - T_ref| / T_ref");
+    for (int n : {8, 10, 12, 16}) {
+      long steps = 0;
+      const double T = plate_period(n, true, steps, true, 10.0);
+      std::printf("plate linear, hourglass stiffness 10, H/dx %d: period %.4f s\n", n, T);
+      std::fflush(stdout);
+      tg.add(1.0 / n, std::abs(T - T_ref) / T_ref);
+      r.info("plate_linear_hourglass_stiffness_10/period_H_over_dx_" + std::to_string(n), T, "s");
+      r.info("plate_linear_hourglass_stiffness_10/signed_error_H_over_dx_" + std::to_string(n),
+             T / T_ref - 1.0, "-");
+    }
+    try {
+      const ConvergenceFit fg = tg.fit();
+      r.info("plate_linear_hourglass_stiffness_10/order_vs_timoshenko", fg.order, "-").note =
+          "+- " + std::to_string(fg.order_stderr);
+    } catch (const std::invalid_argument& e) {
+      r.info("plate_linear_hourglass_stiffness_10/order_vs_timoshenko", std::nan(""), "-").note =
+          e.what();
+    }
+    plates.push_back(tg);
+    for (double gamma : {2.0, 20.0}) {
+      long steps = 0;
+      const double T = plate_period(10, true, steps, true, gamma);
+      std::printf("plate linear, hourglass stiffness %g, H/dx 10: period %.4f s\n", gamma, T);
+      std::fflush(stdout);
+      r.info("plate_linear_hourglass_stiffness_" + std::to_string(int(gamma)) +
+                 "/signed_error_H_over_dx_10",
+             T / T_ref - 1.0, "-")
+          .note = "sensitivity to gamma (10: see plate_linear_hourglass_stiffness_10)";
+    }
   }
   write_convergence_csv(dir + "/convergence_bar_series.csv",
                         "Bar compression: relative s_yy error against dx / W", bars);

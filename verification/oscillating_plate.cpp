@@ -7,7 +7,8 @@
 //
 // Run:   build/verification/verify_oscillating_plate [--quick] [--out DIR] [--periods P]
 //        [--kernel quintic|cubic] [--h-over-dx H] [--artificial-stress-eps E] [--vf V] [--dx D]
-//        [--hourglass A] [--alpha A] [--correction-cap C] [--no-correction] (studies)
+//        [--hourglass A] [--hourglass-stiffness G] [--alpha A] [--correction-cap C]
+//        [--no-correction] (studies)
 // Shows: the period (twice the mean spacing of the zero crossings of the tip's mean vertical
 //        displacement) within 5 % of the reference, with the quintic and with the cubic kernel,
 //        and closer to it than PySPH 1.0b1 on its own set-up (about 0.29 s, measured here,
@@ -52,6 +53,18 @@
 //          tensile instability comes back (0.47 dx), and eps 0.2 fails there (t = 0.086 s).
 //          The large-amplitude plate needs Gray et al.'s artificial stress, and its softening
 //          stays: the 5 % target is not reached at either resolution.
+// Hourglass control (the full default run adds it as cubic_hourglass_stiffness_10/*, judged
+//        against the same targets; lib/artificial.hpp): the same plate with the hourglass
+//        stiffness gamma = 10 and viscosity alpha_hg = 1 in place of the artificial stress:
+//        0.2582 s (+0.67 %), smallest pair distance 0.91 dx, 5.5 periods, energy drift 2.7e-7
+//        (--hourglass 1 --hourglass-stiffness 10 --artificial-stress-eps 0); with the artificial
+//        stress kept (eps 0.3) 0.2639 s (+2.9 %). The stiffness alone (no hourglass viscosity)
+//        clumps at t = 0.040 s. What it depends on (verify_convergence, small amplitude): at
+//        H/dx = 10, gamma = 0 / 2 / 10 / 20 give +5.7 / +4.4 / +0.9 / -2.8 % (it stiffens the
+//        free-surface rows too, where the gradients are first order), at gamma = 10 the error
+//        falls with dx (+1.2 / +0.9 / +0.3 % at H/dx = 8 / 10 / 16): the value at one
+//        resolution depends on gamma, the limit does not. Not the seed's method (off by
+//        default); the seed-method records above stay the judged plate targets too.
 // --quick: dx = 4 mm (5 rows), 0.8 of a period, a regression guard only (the half period from
 //        the first zero crossing, bounded by what that resolution reached, and the pair distance);
 //        full: dx = 2 mm, 5.6 periods, judged against the targets above.
@@ -75,20 +88,22 @@ constexpr double kT_pysph = 0.29;  // PySPH 1.0b1 on its own set-up (REFERENCES.
 // Study overrides (0 = the set-up's value): h / dx and the artificial-stress epsilon.
 struct Study {
   double h_over_dx = 0.0, eps = -1.0;
-  double alpha = -1.0, cap = -1.0, hourglass = -1.0;  // viscosity alpha (= beta), cap, alpha_hg
+  double alpha = -1.0, cap = -1.0, hourglass = -1.0,
+         hg_stiffness = -1.0;  // viscosity alpha (= beta), cap, alpha_hg
   bool correction = true;
   double vf = analytic::OscillatingPlate().Vf;  // V_f (Gray et al.'s 0.05)
 };
 
 void run_case(Results& res, KernelKind kernel, double dx, double periods, bool quick,
-              const Study& st) {
-  const std::string tag = kernel_name(kernel);
+              const Study& st, const std::string& variant = "") {
+  const std::string tag = kernel_name(kernel) + variant;
   verify::PlateProblem pb = verify::oscillating_plate(dx, kernel, st.correction, st.vf);
   if (st.h_over_dx > 0) pb.setup.numerics.h_over_dx = st.h_over_dx;
   if (st.eps >= 0) pb.setup.numerics.artificial_stress_eps = st.eps;
   if (st.alpha >= 0) pb.setup.numerics.alpha = pb.setup.numerics.beta = st.alpha;
   if (st.cap > 0) pb.setup.numerics.correction_cap = st.cap;
   if (st.hourglass >= 0) pb.setup.numerics.hourglass = st.hourglass;
+  if (st.hg_stiffness >= 0) pb.setup.numerics.hourglass_stiffness = st.hg_stiffness;
   Simulation sim(pb.setup);
 
   std::vector<double> ts, uy;
@@ -166,6 +181,8 @@ int main(int argc, char** argv) {
   st.cap = std::stod(option_value(argc, argv, "--correction-cap", "-1"));
   st.hourglass = std::stod(option_value(argc, argv, "--hourglass", "-1"));
   if (st.hourglass >= 0) res.meta("study_hourglass", std::to_string(st.hourglass));
+  st.hg_stiffness = std::stod(option_value(argc, argv, "--hourglass-stiffness", "-1"));
+  if (st.hg_stiffness >= 0) res.meta("study_hourglass_stiffness", std::to_string(st.hg_stiffness));
   st.correction = !has_flag(argc, argv, "--no-correction");
   if (st.alpha >= 0) res.meta("study_alpha_beta", std::to_string(st.alpha));
   if (st.cap > 0) res.meta("study_correction_cap", std::to_string(st.cap));
@@ -178,6 +195,17 @@ int main(int argc, char** argv) {
   res.meta("periods_run", std::to_string(periods));
   for (KernelKind k : {KernelKind::Quintic, KernelKind::Cubic})
     if (only.empty() || only == kernel_name(k)) run_case(res, k, dx, periods, quick, st);
+  // The same plate with the hourglass stiffness (gamma = 10) and viscosity (alpha_hg = 1) in
+  // place of the artificial stress (cubic; the full default run only).
+  bool study = !only.empty() || !vf.empty() || !st.correction;
+  for (const char* o : {"--dx", "--periods", "--h-over-dx", "--artificial-stress-eps", "--alpha",
+                        "--correction-cap", "--hourglass", "--hourglass-stiffness"})
+    study = study || !option_value(argc, argv, o, "").empty();
+  if (!quick && !study) {
+    Study hv = st;
+    hv.hourglass = 1.0, hv.hg_stiffness = 10.0, hv.eps = 0.0;
+    run_case(res, KernelKind::Cubic, dx, periods, false, hv, "_hourglass_stiffness_10");
+  }
   res.info("pysph_1.0b1_period", kT_pysph, "s").note =
       "PySPH oscillating_plate.py on its own set-up, REFERENCES.md section 4 (not rerun here)";
   return res.write(argc, argv);
