@@ -62,9 +62,9 @@
 //        clumps at t = 0.040 s. What it depends on (verify_convergence, small amplitude): at
 //        H/dx = 10, gamma = 0 / 2 / 10 / 20 give +5.7 / +4.4 / +0.9 / -2.8 % (it stiffens the
 //        free-surface rows too, where the gradients are first order), at gamma = 10 the error
-//        falls with dx (+1.2 / +0.9 / +0.3 % at H/dx = 8 / 10 / 16): the value at one
-//        resolution depends on gamma, the limit does not. Not the seed's method (off by
-//        default); the seed-method records above stay the judged plate targets too.
+//        falls with dx (+1.2 / +0.9 / +0.6 / +0.3 % at H/dx = 8 / 10 / 12 / 16, fitted order
+//        1.9): the value at one resolution depends on gamma, the limit does not. Not the seed's
+//        method (off by default); the seed-method records above stay the judged plate targets too.
 // --quick: dx = 4 mm (5 rows), 0.8 of a period, a regression guard only (the half period from
 //        the first zero crossing, bounded by what that resolution reached, and the pair distance);
 //        full: dx = 2 mm, 5.6 periods, judged against the targets above.
