@@ -297,7 +297,8 @@ void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairPar
     const double pi =
         monaghan_viscosity(vij.dot(xij), p.h, p.c, inv_den, inv_rhobar, p.alpha, p.beta);
     Vec2 t = -pi * g;
-    if (hourglass && ki == Kind::Real && kj == Kind::Real) t += hourglass_term(i, j, xij, vij, r2);
+    if (hourglass && ki == Kind::Real && kj == Kind::Real)
+      t += w * hourglass_term(i, j, xij, vij, r2);  // failed particles pass none of it either
     if (p.art_stress) {
       const Mat2 Rij = acc.R + in.R[j];  // zero unless i or j is in tension
       if (Rij != Mat2::Zero()) t += (w * fn) * (Rij * g);

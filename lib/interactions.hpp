@@ -38,7 +38,10 @@
 // Numerics::hourglass > 0 (off by default: not in the seed's method); it reads pass A's L.
 // With Numerics::hourglass_stiffness > 0 the pair term also holds the non-affine stiffness of
 // artificial.hpp (divided by rho_i rho_j), which reads the displacement gradients H of
-// displacement_gradient below; its work enters de like the viscosity's.
+// displacement_gradient below; its work enters de like the viscosity's. Both hourglass terms
+// are weighted by w_ij (damage) and act between real particles only; H leaves the platens'
+// mirror particles out, so next to a platen it is not exact for affine displacement (the
+// hourglass stiffness is meant for bodies without platens, such as the oscillating plate).
 #pragma once
 
 #include "neighbors.hpp"
