@@ -236,19 +236,18 @@ void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairPar
   // of the pair term t; kept out of line, as they are off by default.
   const bool hourglass = p.hourglass > 0.0 || p.hg_stiffness > 0.0;
   auto hourglass_term = [&](std::size_t i, std::size_t j, const Vec2& xij, const Vec2& vij,
-                            double r2) SPHROCK_NOINLINE {
-    const double r = std::sqrt(r2), dw_r = ker.dWdr(r) / r;
-    const double inv_den = 1.0 / (r2 + eps_h2), inv_rhobar = 2.0 / (in.rho[i] + in.rho[j]);
+                            double r2, const Vec2& g, double inv_den,
+                            double inv_rhobar) SPHROCK_NOINLINE {
     Vec2 t = Vec2::Zero();
     if (p.hourglass > 0.0) {
       const Vec2 dv = vij - 0.5 * ((in.L[i] + in.L[j]) * xij);
-      t -=
-          nonaffine_viscosity(dv.dot(xij), p.h, p.c, inv_den, inv_rhobar, p.hourglass) * dw_r * xij;
+      t -= nonaffine_viscosity(dv.dot(xij), p.h, p.c, inv_den, inv_rhobar, p.hourglass) * g;
     }
     if (p.hg_stiffness > 0.0) {
       const Vec2 uij = Vec2(in.x[i] - in.x0[i]) - Vec2(in.x[j] - in.x0[j]);
       const Vec2 d = uij - 0.5 * ((in.H[i] + in.H[j]) * xij);
-      t += nonaffine_stiffness(d, xij, r2, ker.W(r), p.hg_stiffness, p.E) / (in.rho[i] * in.rho[j]);
+      t += nonaffine_stiffness(d, xij, r2, ker.W(std::sqrt(r2)), p.hg_stiffness, p.E) /
+           (in.rho[i] * in.rho[j]);
     }
     return t;
   };
@@ -298,7 +297,8 @@ void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairPar
         monaghan_viscosity(vij.dot(xij), p.h, p.c, inv_den, inv_rhobar, p.alpha, p.beta);
     Vec2 t = -pi * g;
     if (hourglass && ki == Kind::Real && kj == Kind::Real)
-      t += w * hourglass_term(i, j, xij, vij, r2);  // failed particles pass none of it either
+      t += w * hourglass_term(i, j, xij, vij, r2, g, inv_den,
+                              inv_rhobar);  // failed particles pass none of it either
     if (p.art_stress) {
       const Mat2 Rij = acc.R + in.R[j];  // zero unless i or j is in tension
       if (Rij != Mat2::Zero()) t += (w * fn) * (Rij * g);

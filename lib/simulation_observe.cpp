@@ -78,32 +78,30 @@ void Simulation::Impl::observe() {
     throw NumericalFailure("numerical failure: particle " + std::to_string(id[sum.bad]) +
                            " has a non-finite position, velocity, stress or density " +
                            where_when(p.x[sum.bad], nstep, t));
-  const double ke = sum.ke, wke = sum.wke, se = sum.se, ie = sum.ie, am = sum.am, dmin = sum.dmin;
-  const Vec2 mom = sum.mom;
-  const std::size_t dam = sum.dam, nt = sum.nt, ns = sum.ns, imin = sum.imin;
-  r.kinetic_energy = ke;
+  const double se = sum.se, dmin = sum.dmin;
+  r.kinetic_energy = sum.ke;
   r.strain_energy = se;
-  r.internal_energy = ie;
+  r.internal_energy = sum.ie;
   const auto ratio = [se](double k) {
     return se > 0 ? k / se : (k > 0 ? std::numeric_limits<double>::infinity() : 0.0);
   };
-  r.energy_ratio = ratio(ke);
-  r.wave_kinetic_energy = wke;
-  r.wave_energy_ratio = ratio(wke);
-  r.momentum = mom;
-  r.angular_momentum = am;
-  r.damaged = dam;
-  r.tensile_failures = nt;
-  r.shear_failures = ns;
+  r.energy_ratio = ratio(sum.ke);
+  r.wave_kinetic_energy = sum.wke;
+  r.wave_energy_ratio = ratio(sum.wke);
+  r.momentum = sum.mom;
+  r.angular_momentum = sum.am;
+  r.damaged = sum.dam;
+  r.tensile_failures = sum.nt;
+  r.shear_failures = sum.ns;
   r.min_pair_distance = dmin;
   r.virtual_particles = p.size() - n_real;
   r.neighbor_builds = builds;
   if (dmin < setup.numerics.min_distance * setup.dx) {
     std::ostringstream s;
-    s << "numerical failure: particle " << id[imin] << " came within " << dmin
+    s << "numerical failure: particle " << id[sum.imin] << " came within " << dmin
       << " m of another real particle (limit " << setup.numerics.min_distance
       << " dx = " << setup.numerics.min_distance * setup.dx << " m) "
-      << where_when(p.x[imin], nstep, t);
+      << where_when(p.x[sum.imin], nstep, t);
     throw NumericalFailure(s.str());
   }
 }

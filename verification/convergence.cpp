@@ -181,50 +181,35 @@ int main(int argc, char** argv) {
     plates.push_back(tp);
   }
   if (!quick) {
-    // The linear plate (see plate_period): corrected, H/dx = 8 .. 16.
-    ConvergenceTable tl("plate_linear", "dx/H", "|T - T_ref| / T_ref");
-    for (int n : {8, 10, 12, 16}) {
-      long steps = 0;
-      const double T = plate_period(n, true, steps, true);
-      std::printf("plate linear H/dx %d: period %.4f s (%ld steps)\n", n, T, steps);
-      std::fflush(stdout);
-      tl.add(1.0 / n, std::abs(T - T_ref) / T_ref);
-      r.info("plate_linear/period_H_over_dx_" + std::to_string(n), T, "s").note =
-          "V_f 0.002, no artificial stress, hourglass viscosity 1";
-    }
-    std::printf("%s", tl.text().c_str());
-    try {
-      const ConvergenceFit fl = tl.fit();
-      r.info("plate_linear/order_vs_timoshenko", fl.order, "-").note =
-          "+- " + std::to_string(fl.order_stderr) +
-          "; the discretisation error alone (small amplitude, no artificial stress)";
-    } catch (const std::invalid_argument& e) {
-      r.info("plate_linear/order_vs_timoshenko", std::nan(""), "-").note = e.what();
-    }
-    plates.push_back(tl);
-    // The same with the hourglass stiffness: gamma = 10 at H/dx = 8, 10, 12, 16, and its
-    // sensitivity to gamma at H/dx = 10 (the stabilisation is consistent, so its effect falls
-    // with dx, but at a given dx the period depends on gamma).
-    ConvergenceTable tg("plate_linear_hourglass_stiffness_10", "dx/H", "|T - T_ref| / T_ref");
-    for (int n : {8, 10, 12, 16}) {
-      long steps = 0;
-      const double T = plate_period(n, true, steps, true, 10.0);
-      std::printf("plate linear, hourglass stiffness 10, H/dx %d: period %.4f s\n", n, T);
-      std::fflush(stdout);
-      tg.add(1.0 / n, std::abs(T - T_ref) / T_ref);
-      r.info("plate_linear_hourglass_stiffness_10/period_H_over_dx_" + std::to_string(n), T, "s");
-      r.info("plate_linear_hourglass_stiffness_10/signed_error_H_over_dx_" + std::to_string(n),
-             T / T_ref - 1.0, "-");
-    }
-    try {
-      const ConvergenceFit fg = tg.fit();
-      r.info("plate_linear_hourglass_stiffness_10/order_vs_timoshenko", fg.order, "-").note =
-          "+- " + std::to_string(fg.order_stderr);
-    } catch (const std::invalid_argument& e) {
-      r.info("plate_linear_hourglass_stiffness_10/order_vs_timoshenko", std::nan(""), "-").note =
-          e.what();
-    }
-    plates.push_back(tg);
+    // The linear plate (see plate_period), corrected, H/dx = 8 .. 16: without (gamma = 0) and
+    // with the hourglass stiffness, then gamma's effect at H/dx = 10 (the stabilisation is
+    // consistent, so its effect falls with dx, but at a given dx the period depends on gamma).
+    auto linear_series = [&](const std::string& name, double gamma) {
+      ConvergenceTable tl(name, "dx/H", "|T - T_ref| / T_ref");
+      for (int n : {8, 10, 12, 16}) {
+        long steps = 0;
+        const double T = plate_period(n, true, steps, true, gamma);
+        std::printf("%s H/dx %d: period %.4f s (%ld steps)\n", name.c_str(), n, T, steps);
+        std::fflush(stdout);
+        tl.add(1.0 / n, std::abs(T - T_ref) / T_ref);
+        const std::string hn = "_H_over_dx_" + std::to_string(n);
+        r.info(name + "/period" + hn, T, "s").note =
+            "V_f 0.002, no artificial stress, hourglass viscosity 1, hourglass stiffness " +
+            std::to_string(gamma);
+        r.info(name + "/signed_error" + hn, T / T_ref - 1.0, "-");
+      }
+      std::printf("%s", tl.text().c_str());
+      try {
+        const ConvergenceFit f = tl.fit();
+        r.info(name + "/order_vs_timoshenko", f.order, "-").note =
+            "+- " + std::to_string(f.order_stderr);
+      } catch (const std::invalid_argument& e) {
+        r.info(name + "/order_vs_timoshenko", std::nan(""), "-").note = e.what();
+      }
+      plates.push_back(tl);
+    };
+    linear_series("plate_linear", 0.0);
+    linear_series("plate_linear_hourglass_stiffness_10", 10.0);
     for (double gamma : {2.0, 20.0}) {
       long steps = 0;
       const double T = plate_period(10, true, steps, true, gamma);
