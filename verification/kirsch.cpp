@@ -114,6 +114,11 @@ void record(Results& r, const kirsch::Case& c, const kirsch::Measured& m, bool j
       "the same extrapolation through particles 2 to 6 (free-surface row left out); diagnostic, "
       "not the judged value";
   r.info("roof_hoop_fit_particles_2_6", m.roof_inner_fit, "p").note = "diagnostic, as above";
+  r.info("side_wall_hoop_recovered", m.side_wall_recovered, "p").note =
+      "the same extrapolation through the recovered stress (lib/stress_recovery.hpp)";
+  r.info("roof_hoop_recovered", m.roof_recovered, "p");
+  r.info("load_axis_tensile_end_recovered", m.tensile_end_recovered, "a");
+  r.info("l2_stress_error_recovered", m.l2_recovered, "-");
   r.relative("side_wall_fit_of_exact", m.side_wall_fit_exact, -3.0, 1e-6, "p").note =
       "the extrapolation applied to the exact values (checks the fit itself)";
   r.relative("roof_fit_of_exact", m.roof_fit_exact, 1.0, 1e-6, "p");
@@ -126,9 +131,9 @@ void record(Results& r, const kirsch::Case& c, const kirsch::Measured& m, bool j
 void print(const std::string& name, const kirsch::Measured& m) {
   std::printf(
       "%s: dx %.4g m, %zu particles (%zu band), %ld steps, %.1f s, Ek/Es %.2e, L2 %.4f, "
-      "side %.4f, roof %.4f, tensile end %.4f\n",
+      "side %.4f, roof %.4f, tensile end %.4f; recovered: side %.4f, roof %.4f, L2 %.4f\n",
       name.c_str(), m.dx, m.particles, m.band, m.steps, m.wall_s, m.energy_ratio, m.l2, m.side_wall,
-      m.roof, m.tensile_end);
+      m.roof, m.tensile_end, m.side_wall_recovered, m.roof_recovered, m.l2_recovered);
   std::fflush(stdout);
 }
 

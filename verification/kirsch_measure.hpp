@@ -15,6 +15,7 @@
 #include "kernels.hpp"
 #include "kirsch_case.hpp"
 #include "neighbors.hpp"
+#include "stress_recovery.hpp"
 
 namespace sphrock::kirsch {
 // What one run measured (stresses over p).
@@ -34,6 +35,9 @@ struct Measured {
   double side_wall_nearest_kinematic = 0, roof_nearest_kinematic = 0;
   // Edge values extrapolated through particles 2 to 6 (the free-surface row left out).
   double side_wall_inner_fit = 0, roof_inner_fit = 0;
+  // The same edge values, L2 error and tensile end from the recovered stress
+  // (lib/stress_recovery.hpp; NaN without kernel correction).
+  double side_wall_recovered = 0, roof_recovered = 0, l2_recovered = 0, tensile_end_recovered = 0;
   double tensile_end = 0;  // r / a where s_tt changes sign on the load axis (top)
   double tensile_end_bottom = 0;
   double edge_rr_rms = 0, edge_rt_rms = 0, edge_tt_rms = 0;  // edge particles, error RMS / p
@@ -71,9 +75,10 @@ struct Profile {
   std::vector<std::size_t> index;                          // particle index
 };
 
-// Stresses along the ray from the centre in direction e (a lattice axis), |x0 - ray| < dx/4.
+// Stresses along the ray from the centre in direction e (a lattice axis), |x0 - ray| < dx/4
+// (the particles' own, or those of sigma when given: the recovered ones).
 inline Profile ray(const Particles& P, std::size_t n, const analytic::Kirsch& k, double p,
-                   const Vec2& e, double dx) {
+                   const Vec2& e, double dx, const std::vector<Mat2>* sigma = nullptr) {
   std::vector<std::pair<double, std::size_t>> on;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2& x = P.x0[i];
@@ -84,7 +89,7 @@ inline Profile ray(const Particles& P, std::size_t n, const analytic::Kirsch& k,
   Profile pr;
   for (auto [r, i] : on) {
     const double th = analytic::Kirsch::theta_of(P.x0[i]);
-    const auto s = analytic::Kirsch::to_polar(P.sigma[i], th);
+    const auto s = analytic::Kirsch::to_polar(sigma ? (*sigma)[i] : P.sigma[i], th);
     const auto ex = k.stress_polar(r, th);
     pr.r.push_back(r / k.a);
     pr.index.push_back(i);
@@ -222,6 +227,28 @@ inline Measured measure(const Simulation& sim, const Case& c, const std::string&
     m.roof_nearest_kinematic = kin[1];
   }
   m.tensile_end = sign_change(axis.r, axis.tt);
+  std::vector<Mat2> sr;
+  if (c.numerics.kernel_correction) {
+    sr = recovered_stress(sim);
+    const Profile ra = ray(P, n, k, c.p, Vec2(0, 1), dx, &sr),
+                  rb = ray(P, n, k, c.p, Vec2(0, -1), dx, &sr),
+                  rc = ray(P, n, k, c.p, Vec2(1, 0), dx, &sr),
+                  rd = ray(P, n, k, c.p, Vec2(-1, 0), dx, &sr);
+    m.side_wall_recovered = 0.5 * (edge_value(rc, false) + edge_value(rd, false));
+    m.roof_recovered = 0.5 * (edge_value(ra, false) + edge_value(rb, false));
+    m.tensile_end_recovered = sign_change(ra.r, ra.tt);
+    double rn = 0, rden = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (in_band(c, P.x0[i])) continue;
+      const Mat2 ex = k.stress(P.x0[i]);
+      const double V = P.m[i] / P.rho[i];
+      rn += V * (sr[i] - ex).squaredNorm(), rden += V * ex.squaredNorm();
+    }
+    m.l2_recovered = std::sqrt(rn / rden);
+  } else {
+    m.side_wall_recovered = m.roof_recovered = m.l2_recovered = m.tensile_end_recovered =
+        std::nan("");
+  }
   m.tensile_end_bottom = sign_change(axis_b.r, axis_b.tt);
   if (!series_prefix.empty()) {
     write_profile(series_prefix + "_load_axis_series.csv",
@@ -229,13 +256,18 @@ inline Measured measure(const Simulation& sim, const Case& c, const std::string&
     write_profile(series_prefix + "_across_series.csv",
                   "Kirsch: stresses across the load axis (theta = 90 deg, y = 0, x > 0)", across);
     std::ofstream fp(series_prefix + "_particles.csv");
-    fp << "x0,y0,band,sxx,syy,sxy,sxx_exact,syy_exact,sxy_exact\n";
+    fp << "x0,y0,band,sxx,syy,sxy,sxx_exact,syy_exact,sxy_exact,sxx_recovered,syy_recovered,"
+          "sxy_recovered\n";
     for (std::size_t i = 0; i < n; ++i) {
       const Vec2& x = P.x0[i];
       const Mat2 ex = k.stress(x);
       fp << x.x() << "," << x.y() << "," << (in_band(c, x) ? 1 : 0) << "," << P.sigma[i](0, 0)
          << "," << P.sigma[i](1, 1) << "," << P.sigma[i](0, 1) << "," << ex(0, 0) << "," << ex(1, 1)
-         << "," << ex(0, 1) << "\n";
+         << "," << ex(0, 1);
+      if (sr.empty())
+        fp << ",,,\n";
+      else
+        fp << "," << sr[i](0, 0) << "," << sr[i](1, 1) << "," << sr[i](0, 1) << "\n";
     }
     std::sort(edge.begin(), edge.end());
     std::ofstream f(series_prefix + "_edge_series.csv");

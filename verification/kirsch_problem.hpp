@@ -21,7 +21,15 @@
 // gives the hoop stress of about one spacing further in: side wall 6.0 / 3.4 / 1.9 / 1.0 % low,
 // roof 11.6 / 6.6 / 3.6 / 1.9 % low at a/dx 8.5 / 18.5 / 36.5 / 72.5 (first order in dx). At
 // a/dx 18.5 the relaxed first particles read the same (-2.719 p against -2.727 p, 0.817 p
-// against 0.817 p): the relaxed displacement is right, the row's stress is the operator's.
+// against 0.817 p): as far as this operator sees it the relaxed displacement is right, and the
+// row's stress is the operator's. The recovered stress (lib/stress_recovery.hpp: the gradient
+// of the same relaxed displacement made exact for quadratic fields; records *_recovered,
+// diagnostic) moves the hoop edge values to -2.928 p and 0.958 p at a/dx 18.5 (-2.951 p and
+// 1.034 p at 8.5) but raises the surface rows' sigma_rr and sigma_rt errors (L2 0.015 ->
+// 0.038): the relaxed displacement there also carries short-wave content that the first-order
+// operator does not see, so the recovery is not used for the judged values. (Using that
+// curvature-corrected gradient in the dynamics instead is not variational and a surface
+// flutter grows: tried, a run of a/dx 8.5 fails at step 1693.)
 // The particles behind it are within 2 % of exact, and the fit through particles 2 to 6
 // (records *_fit_particles_2_6, diagnostic) gives -2.978 p and 1.016 p; the judged fit through
 // particles 1 to 5 gives the free-surface row the largest weight and amplifies its error.
