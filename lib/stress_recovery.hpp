@@ -19,6 +19,17 @@
 // enter; a particle with a virtual (platen) neighbour, whose operator includes mirror particles,
 // keeps its stress. Valid for linear elasticity and small strain (the correction is linear in
 // u); it does not know about damage. Needs numerics.kernel_correction (throws otherwise).
+//
+// What it shows (verify_kirsch; a diagnostic there, not the judged values): from the exact
+// Kirsch displacement the first ring's stress errors fall at order 1.7 (hoop RMS 0.020 /
+// 0.0063 / 0.0019 / 0.0005 p at a/dx 8.5 / 18.5 / 36.5 / 72.5, against 0.094 / 0.057 / 0.033 /
+// 0.018 p first order), all three components. From the relaxed displacement the hoop edge
+// values improve (a/dx 24.5: side wall -2.942 p, roof 0.966 p, against -2.863 p and 0.920 p;
+// finite plate 3.186 against Ktg 3.237) but sigma_rr and sigma_rt of the first ring get worse
+// (RMS 0.12 p against 0.016 p, smooth in theta): the discrete equilibrium leaves an O(h) layer
+// in the displacement's normal derivative at the free surface that offsets the first-order
+// operator's sigma_rr error (its traction-free condition holds for the first-order stress), and
+// the recovery, exact for the displacement it is given, exposes it.
 #pragma once
 
 #include <vector>

@@ -212,6 +212,7 @@ int main(int argc, char** argv) {
     ck.numerics.kernel_correction = true;
     ConvergenceTable ts("kirsch_surface_side", "dx/a", "first-row hoop error, side wall");
     ConvergenceTable tr("kirsch_surface_roof", "dx/a", "first-row hoop error, roof");
+    ConvergenceTable tq("kirsch_surface_recovered", "dx/a", "first-ring hoop RMS, recovered");
     Results rs(quick ? "kirsch_surface_operator_quick" : "kirsch_surface_operator");
     for (int n : {8, 18, 36, 72}) {
       ck.n_edge = n;
@@ -222,11 +223,28 @@ int main(int argc, char** argv) {
       rs.info("side_wall_first_row_error_a_over_dx_" + a, e[0] / e[1] - 1, "-").note =
           "corrected gradient of the exact displacement at (a + dx/2, 0), relative to exact there";
       rs.info("roof_first_row_error_a_over_dx_" + a, e[2] / e[3] - 1, "-");
+      // The recovery (lib/stress_recovery.hpp) of the same exact displacement, whole first
+      // ring: what it does with a displacement that has no surface boundary layer.
+      const auto q = kirsch::recovered_operator_error(ck);
+      tq.add(1.0 / (n + 0.5), q[4]);
+      rs.info("first_ring_rms_rr_first_order_a_over_dx_" + a, q[0], "p").note =
+          "RMS / p of s_rr (s_tt, s_rt: next records) over r < a + dx from the exact "
+          "displacement, first-order corrected gradient";
+      rs.info("first_ring_rms_tt_first_order_a_over_dx_" + a, q[1], "p");
+      rs.info("first_ring_rms_rt_first_order_a_over_dx_" + a, q[2], "p");
+      rs.info("first_ring_rms_rr_recovered_a_over_dx_" + a, q[3], "p").note =
+          "the same with the recovered gradient";
+      rs.info("first_ring_rms_tt_recovered_a_over_dx_" + a, q[4], "p");
+      rs.info("first_ring_rms_rt_recovered_a_over_dx_" + a, q[5], "p");
     }
     rs.at_least("side_wall_first_row_error_order", ts.fit().order, 0.8, "-").note =
         "observed order over a/dx 8.5..72.5 (measured 0.84, roof 0.85); guards the diagnosis that "
         "the free-surface row's error is first order";
     rs.at_least("roof_first_row_error_order", tr.fit().order, 0.8, "-");
+    rs.at_least("first_ring_hoop_recovered_order", tq.fit().order, 1.5, "-").note =
+        "observed order of the recovered first-ring hoop RMS from the exact displacement over "
+        "a/dx 8.5..72.5 (measured 1.71; the first-order gradient's about 0.9): guards the "
+        "recovery's accuracy";
     status |= rs.write(argc, argv);
   }
   if (quick) return status;

@@ -140,6 +140,15 @@ int main(int argc, char** argv) {
       .note =
       "the same extrapolation through particles 2 to 6 (free-surface row left out); "
       "diagnostic, not the judged value";
+  {  // the recovered stress (lib/stress_recovery.hpp), diagnostic as in verify_kirsch
+    const std::vector<Mat2> sr = recovered_stress(sim);
+    const kirsch::Profile ra = kirsch::ray(P, n, k, sg, Vec2(1, 0), dx, &sr),
+                          rb = kirsch::ray(P, n, k, sg, Vec2(-1, 0), dx, &sr);
+    const double kt_rec = -0.5 * (kirsch::edge_value(ra, false) + kirsch::edge_value(rb, false));
+    r.info("side_wall_peak_recovered", kt_rec, "-").note =
+        "the same extrapolation through the recovered stress; diagnostic, not the judged value";
+    std::printf("recovered side-wall peak %.4f\n", kt_rec);
+  }
   r.relative("force_top_over_bottom", rep.force_top / rep.force_bottom, 1.0, 0.01, "-");
   r.at_most("kinetic_over_strain_energy", rep.energy_ratio, 0.05, "-");
   r.info("gross_stress", sg, "Pa");

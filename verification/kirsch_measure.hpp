@@ -295,4 +295,39 @@ inline std::array<double, 6> surface_operator_error(const Case& c) {
   return {kin[0], across.tt_ex[0], kin[1], axis.tt_ex[0], lc[0], lc[1]};
 }
 
+// The same without a run, over the whole first ring (r < a + dx): RMS / p of the sigma_rr,
+// sigma_tt and sigma_rt errors of the stress that the first-order corrected gradient (0..2)
+// and the recovered gradient (3..5; lib/stress_recovery.hpp) give from the exact displacement.
+inline std::array<double, 6> recovered_operator_error(const Case& c) {
+  const Simulation sim(make_setup(c));
+  const Particles& P = sim.particles();
+  const std::size_t n = sim.real_count();
+  const analytic::Kirsch k = exact_of(c);
+  std::vector<Vec2> x0(P.x0.begin(), P.x0.begin() + n), u(n);
+  std::vector<double> V(n);
+  for (std::size_t i = 0; i < n; ++i) u[i] = k.displacement(x0[i]), V[i] = P.m[i] / P.rho[i];
+  const RecoveredGradient g =
+      surface_recovered_gradient(x0, u, V, c.numerics.kernel, sim.h(), c.numerics.correction_cap);
+  std::array<double, 6> e{};
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = x0[i].norm(), th = analytic::Kirsch::theta_of(x0[i]);
+    if (r > c.a + c.dx()) continue;
+    ++count;
+    const auto ex = k.stress_polar(r, th);
+    for (int w = 0; w < 2; ++w) {
+      const Mat2& G = w ? g.recovered[i] : g.first_order[i];
+      const auto q = analytic::Kirsch::to_polar(
+          analytic::hooke_in_plane(0.5 * (G + G.transpose()), c.material.E, c.material.nu,
+                                   c.numerics.plane),
+          th);
+      e[3 * w] += std::pow((q.rr - ex.rr) / c.p, 2);
+      e[3 * w + 1] += std::pow((q.tt - ex.tt) / c.p, 2);
+      e[3 * w + 2] += std::pow((q.rt - ex.rt) / c.p, 2);
+    }
+  }
+  for (double& v : e) v = std::sqrt(v / static_cast<double>(count));
+  return e;
+}
+
 }  // namespace sphrock::kirsch

@@ -26,8 +26,9 @@
 // of the same relaxed displacement made exact for quadratic fields; records *_recovered,
 // diagnostic) moves the hoop edge values to -2.928 p and 0.958 p at a/dx 18.5 (-2.951 p and
 // 1.034 p at 8.5) but raises the surface rows' sigma_rr and sigma_rt errors (L2 0.015 ->
-// 0.038): the relaxed displacement there also carries short-wave content that the first-order
-// operator does not see, so the recovery is not used for the judged values. (Using that
+// 0.038): the relaxed displacement has an O(h) layer in its normal derivative at the free
+// surface (from the exact displacement the recovery is accurate in all three components;
+// records first_ring_rms_*), so the recovery is not used for the judged values. (Using a
 // curvature-corrected gradient in the dynamics instead is not variational and a surface
 // flutter grows: tried, a run of a/dx 8.5 fails at step 1693.)
 // The particles behind it are within 2 % of exact, and the fit through particles 2 to 6
