@@ -57,7 +57,10 @@
 //        against the same targets; lib/artificial.hpp): the same plate with the hourglass
 //        stiffness gamma = 10 and viscosity alpha_hg = 1 in place of the artificial stress:
 //        0.2582 s (+0.67 %), smallest pair distance 0.91 dx, 5.5 periods, energy drift 2.7e-7
-//        (--hourglass 1 --hourglass-stiffness 10 --artificial-stress-eps 0); with the artificial
+//        (--hourglass 1 --hourglass-stiffness 10 --artificial-stress-eps 0); the quintic
+//        (h = 1.0 dx) with the same flags and --kernel quintic: 0.2584 s (+0.76 %), 0.918 dx,
+//        5.5 periods, decay 0.00093 per period, drift 1.7e-7 (8.5 min beside another run, so
+//        not in make verify's 15 minutes; measured 2026-12-13); with the artificial
 //        stress kept (eps 0.3) 0.2639 s (+2.9 %). The stiffness alone (no hourglass viscosity)
 //        clumps at t = 0.040 s. What it depends on (verify_convergence, small amplitude): at
 //        H/dx = 10, gamma = 0 / 2 / 10 / 20 give +5.7 / +4.4 / +0.9 / -2.8 % (it stiffens the
