@@ -73,17 +73,11 @@ void Platens::regenerate(Particles& p, std::size_t n_real) const {
     p.x0[k] = p.x[k];
     const Vec2 vi = p.v[i];
     p.v[k] = no_slip_ ? Vec2(-vi.x(), 2.0 * vp - vi.y()) : Vec2(vi.x(), 2.0 * vp - vi.y());
-    p.rho[k] = p.rho[i];
+    p.copy_source_state(k, i);
     p.m[k] = p.m[i];
     Mat2 s = p.sigma[i];
     if (!no_slip_) s(0, 1) = s(1, 0) = -s(0, 1);
     p.sigma[k] = s;
-    p.sigma_zz[k] = p.sigma_zz[i];
-    p.e[k] = p.e[i];
-    p.D[k] = p.D[i];
-    p.mode[k] = p.mode[i];
-    p.fail_disp[k] = p.fail_disp[i];
-    p.strength[k] = p.strength[i];
     p.kind[k] = Kind::BoundaryII;
   }
   const double m = rho0_ * dx_ * dx_;

@@ -76,6 +76,18 @@ struct Particles {
     f(field::kind, kind);
   }
 
+  // Copies to particle k the state a virtual particle takes unchanged from its real source s:
+  // density, sigma_zz, internal energy, damage and failure state, strength (not x, v, m, sigma).
+  void copy_source_state(std::size_t k, std::size_t s) {
+    rho[k] = rho[s];
+    sigma_zz[k] = sigma_zz[s];
+    e[k] = e[s];
+    D[k] = D[s];
+    mode[k] = mode[s];
+    fail_disp[k] = fail_disp[s];
+    strength[k] = strength[s];
+  }
+
   // Appends one particle at rest, unstressed and intact.
   void add(const Vec2& pos, double mass, double density, Kind k);
   void resize(std::size_t n);

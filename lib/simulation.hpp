@@ -89,6 +89,12 @@ struct ImposedMotion {
   std::function<Vec2(const Vec2& x0, double t)> displacement;
 };
 
+// A circular hole whose edge gets free-surface ghost particles (hole_ghosts.hpp).
+struct GhostHole {
+  Vec2 centre = Vec2::Zero();
+  double radius = 0.0;  // [m]
+};
+
 struct Setup {
   Particles particles;  // the specimen's real particles (kind Real), mass and density set
   double dx = 0.0;      // lattice spacing [m]
@@ -96,6 +102,9 @@ struct Setup {
   Numerics numerics;
   Loading loading;
   std::vector<ImposedMotion> imposed;
+  // Holes whose edges get free-surface ghosts (lib/hole_ghosts.hpp); empty: plain free surfaces
+  // (the seed's method).
+  std::vector<GhostHole> ghost_holes;
 };
 
 // What one step measured: the observers' input.
@@ -153,6 +162,8 @@ class Simulation {
   Index setup_index(std::size_t i) const;
   std::size_t current_index(Index setup_index) const;
   std::size_t bytes() const;  // memory held by the solver (particles, lists, work arrays)
+  // Velocity gradient of real particle i from the last rate evaluation (L_ab = dv_a/dx_b).
+  const Mat2& velocity_gradient_at(std::size_t i) const;
 
  private:
   struct Impl;

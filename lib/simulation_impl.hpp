@@ -6,6 +6,7 @@
 
 #include "artificial.hpp"
 #include "boundary.hpp"
+#include "hole_ghosts.hpp"
 #include "damage.hpp"
 #include "homogeneous_compression.hpp"
 #include "integrators.hpp"
@@ -25,6 +26,7 @@ struct Simulation::Impl {
   double h = 0, c = 0, support = 0, skin = 0;
   PairParams pp;
   Platens platens;
+  HoleGhosts ghosts;  // free-surface ghosts across holes (after the platens' virtual particles)
   Imposed imposed;
   std::vector<Index> id, where;  // current -> Setup index, Setup index -> current
   std::vector<std::uint8_t> fixed;
@@ -100,6 +102,7 @@ struct Simulation::Impl {
   // particle left out of the mirrored set (beyond support + skin of the plane at the build) is
   // still beyond the support of it (tests/test_solver.cpp: ReusedNeighbourLists...).
   void boundary_and_neighbors();
+  void regenerate_virtual();  // the platens' virtual particles, then the holes' ghosts
 
   void reorder();
 

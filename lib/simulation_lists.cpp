@@ -19,7 +19,7 @@ constexpr std::size_t kPairBlocks = 8, kPairBlockMin = 64;
 
 void Simulation::Impl::boundary_and_neighbors() {
   set_platens_at(t);
-  platens.regenerate(p, n_real);
+  regenerate_virtual();
   bool rebuild = x_build.size() != p.size();
   if (!rebuild) {
     const double lim2 = 0.25 * skin * skin;
@@ -30,15 +30,23 @@ void Simulation::Impl::boundary_and_neighbors() {
   const int every = setup.numerics.reorder_every;
   if (every > 0 && (builds == 0 || nstep - last_reorder >= every)) reorder();
   platens.select(p, n_real, support + skin);
-  const std::size_t n_all = n_real + platens.count();
-  if (n_all > a.capacity()) reserve(n_all + platens.count() / 4 + 16);
-  platens.regenerate(p, n_real);
+  ghosts.select(p, n_real, support + skin);
+  const std::size_t nv = platens.count() + ghosts.count();
+  if (n_real + nv > a.capacity()) reserve(n_real + nv + nv / 4 + 16);
+  regenerate_virtual();
   cells.build(p.x, support + skin);
   cells.neighbors(p.x, nl, setup.numerics.parallel_min);
   build_pair_blocks(nl, n_real, std::max(kPairBlockMin, n_real / kPairBlocks), blocks);
   x_build.assign(p.x.begin(), p.x.end());
   ++builds;
   size_work();
+}
+
+void Simulation::Impl::regenerate_virtual() {
+  platens.regenerate(p, n_real);
+  // The ghosts' velocity extension reads L of the last evaluation (zero before the first).
+  if (ghosts.enabled())
+    ghosts.regenerate(p, n_real + platens.count(), L.size() >= n_real ? L.data() : nullptr);
 }
 
 void Simulation::Impl::reorder() {
@@ -55,6 +63,11 @@ void Simulation::Impl::reorder() {
   }
   id.swap(id2);
   fixed.swap(f2);
+  if (ghosts.enabled() && L.size() >= n_real) {  // the ghosts' velocity extension reads L
+    std::vector<Mat2> L2(n_real);
+    for (std::size_t i = 0; i < n_real; ++i) L2[i] = L[perm[i]];
+    std::copy(L2.begin(), L2.end(), L.begin());
+  }
   for (std::size_t i = 0; i < n_real; ++i) where[id[i]] = static_cast<Index>(i);
   integ->permute(perm);
   last_reorder = nstep;

@@ -63,7 +63,7 @@ PairInputs Simulation::Impl::inputs() {
 
 void Simulation::Impl::rates(double tt) {
   set_platens_at(tt);
-  platens.regenerate(p, n_real);
+  regenerate_virtual();
   volumes();
   const PairInputs in = inputs();
   const KernelKind kk = setup.numerics.kernel;
@@ -82,6 +82,7 @@ void Simulation::Impl::rates(double tt) {
     const Mat2& M = Lc[src];  // the mirror image of the source's correction matrix
     Lc[n_real + g] << M(0, 0), -M(0, 1), -M(1, 0), M(1, 1);
   });
+  if (ghosts.enabled()) ghosts.copy_correction(p, Lc, divv, n_real + platens.count());
   stress_rates();
   pair_stress_terms();
   with_kernel_2d(kk, [&](auto k) {

@@ -85,13 +85,18 @@ void Simulation::Impl::validate_and_init() {
   fixed.assign(n_real, 0);
   imposed.mark(where, fixed);
   platens.init(p, n_real, setup.dx, ld, setup.material.rho0);
+  for (const GhostHole& g : setup.ghost_holes)
+    require(g.radius > 0 && std::isfinite(g.radius), "ghost_holes.radius", "must be > 0");
+  ghosts.init(setup.ghost_holes, setup.dx);
   init_strength();
   integ = make_integrator(nu.integrator);
   integ->parallel_min = nu.parallel_min;
   // Room for the virtual particles of the initial selection and a quarter more, so that the
   // step rarely reallocates (boundary_and_neighbors grows it when a selection needs more).
   platens.select(p, n_real, support + skin);
-  reserve(n_real + platens.count() + platens.count() / 4 + 16);
+  ghosts.select(p, n_real, support + skin);
+  const std::size_t nv = platens.count() + ghosts.count();
+  reserve(n_real + nv + nv / 4 + 16);
   initial_pass();
   x_centre = mid_width();
   start_velocity();

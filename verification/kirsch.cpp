@@ -7,14 +7,19 @@
 //          kirsch_corrected, the solver's default numerics); kirsch_plain reports the same
 //          without correction; kirsch_convergence fits the observed order of the relative L2
 //          stress error (lib/convergence.hpp) and asserts >= 1 with correction;
-//          kirsch_band_displacement_only checks the solver's imposed-motion stress (below).
-//   quick: a / dx = 4.5 and 6.5 with correction (check kirsch_quick): a regression guard with
-//          tolerances just above what is reached there.
+//          kirsch_band_displacement_only checks the solver's imposed-motion stress (below);
+//          kirsch_ghosts: the same targets with free-surface ghosts across the hole edge
+//          (lib/hole_ghosts.hpp, not the seed's method) at a / dx = 8.5, 12.5, 18.5, 24.5,
+//          judged at the finest (measured with --n N --ghosts: a/dx 8.5 side -3.010 p, roof
+//          1.001 p, L2 0.0173; 18.5: -3.005 p, 1.005 p, 0.0046, against -2.831 p, 0.905 p,
+//          0.0149 with the free edge).
+//   quick: a / dx = 4.5 and 6.5 with correction (check kirsch_quick) and 6.5 with ghosts
+//          (kirsch_ghosts_quick): regression guards with tolerances just above what is reached.
 //   Options for studies: --n N (a / dx = N + 1/2, one run), --lattice, --band-displacement-only,
 //          --band S, --free-size F, --ramp T, --relax T, --damping D, --alpha A, --beta B,
 //          --artificial-stress, --plain, --kernel NAME, --h-over-dx H, --correction-cap C,
-//          --exact-u-only (with --n: only the operator's surface error, kirsch_measure.hpp
-//          surface_operator_error), --trace K (print the errors every K steps).
+//          --ghosts, --exact-u-only (with --n: only the operator's surface error,
+//          kirsch_measure.hpp surface_operator_error), --trace K (print the errors every K steps).
 // What it does (verification/kirsch_problem.hpp): particles on rings about the hole, the exact
 // Kirsch displacement and stress imposed on an outer band one kernel support (+ one spacing)
 // wide outside r = 2.5 a, ramped over half a shear transit and held with velocity damping until
@@ -64,6 +69,7 @@ kirsch::Case case_from(int argc, char** argv) {
   if (const char* k = arg(argc, argv, "--kernel")) c.numerics.kernel = kernel_from_name(k);
   c.numerics.h_over_dx = flag(argc, argv, "--h-over-dx", c.numerics.h_over_dx);
   c.numerics.correction_cap = flag(argc, argv, "--correction-cap", c.numerics.correction_cap);
+  if (has_flag(argc, argv, "--ghosts")) c.ghosts = true;
   return c;
 }
 
@@ -201,6 +207,42 @@ int main(int argc, char** argv) {
       r.at_least("l2_order_two_point", t.fit().order, 0.8, "-");
     } else {
       record(r, c, finest, corr);
+    }
+    status |= r.write(argc, argv);
+  }
+  // The same plate with free-surface ghosts across the hole edge (lib/hole_ghosts.hpp; not the
+  // seed's method): judged against the same targets at the finest resolution.
+  {
+    kirsch::Case cg = c;
+    cg.numerics.kernel_correction = true;
+    cg.ghosts = true;
+    const std::vector<int> ng = quick ? std::vector<int>{6} : std::vector<int>{8, 12, 18, 24};
+    ConvergenceTable tg("kirsch_l2_ghosts", "dx/a", "relative L2 stress error");
+    kirsch::Measured finest;
+    const std::string name = quick ? "kirsch_ghosts_quick" : "kirsch_ghosts";
+    for (int n : ng) {
+      cg.n_edge = n;
+      const bool last = n == ng.back();
+      const kirsch::Measured m = kirsch::run(cg, last ? dir + "/" + name : "");
+      print(name + " a/dx " + std::to_string(n + 0.5), m);
+      tg.add(1.0 / (n + 0.5), m.l2);
+      if (last) finest = m;
+    }
+    Results r(name);
+    describe(r, cg, finest);
+    r.meta("hole_edge", "free-surface ghosts (lib/hole_ghosts.hpp)");
+    if (quick) {
+      // Guard of what is reached at a / dx = 6.5 (measured: side wall -3.025 p, roof 1.039 p,
+      // L2 0.0283): the targets' own 5 % (met there already) and an L2 bound just above.
+      record(r, cg, finest, true, 0.05, 0.03);
+    } else {
+      record(r, cg, finest, true);
+      const ConvergenceFit fg = tg.fit();
+      r.info("l2_order", fg.order, "-").note =
+          "a/dx 8.5, 12.5, 18.5, 24.5; +- " + std::to_string(fg.order_stderr);
+      for (std::size_t k = 0; k < ng.size(); ++k)
+        r.info("l2_a_over_dx_" + std::to_string(ng[k]) + ".5", tg.error()[k], "-");
+      tables.push_back(tg);
     }
     status |= r.write(argc, argv);
   }

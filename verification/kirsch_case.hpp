@@ -60,6 +60,8 @@ struct Case {
   // not enter the free particles' forces. Displacement only needs a band two supports wide.
   bool band_stress = true;
   double band_supports = 1.0;  // band width in kernel supports (see band_layers)
+  // Free-surface ghosts across the hole edge (lib/hole_ghosts.hpp; not the seed's method).
+  bool ghosts = false;
   double dx() const { return a / (n_edge + 0.5); }
   // Lattice layers of the band: band_supports supports plus one spacing.
   double outer_size() const { return free_size * a + band_layers() * dx(); }
@@ -131,6 +133,7 @@ inline Setup make_setup(const Case& c) {
     return ramp(c, t) * k.displacement(x0);
   };
   s.imposed.push_back(std::move(im));
+  if (c.ghosts) s.ghost_holes.push_back(GhostHole{Vec2::Zero(), c.a});
   // Damping: about critical for the lowest (shear) mode of the plate clamped at the band.
   s.numerics.damping = c.damping_factor * cs * kPi * std::sqrt(2.0) / (2 * L);
   return s;
