@@ -3,7 +3,7 @@
 // resolutions with and without kernel gradient correction at fixed h/dx, fitted with
 // lib/convergence.hpp (GSL least squares of log error against log spacing).
 //
-// Run:    build/verification/verify_convergence [--quick] [--out DIR]
+// Run:    build/verification/verify_convergence [--quick] [--out DIR] [--plate-linear-study]
 //   full:  bar at W/dx = 6, 8, 12, 16; plate at H/dx = 4, 5, 6, 8, 10, 12, 16; quick: the two
 //          coarsest
 //          of each, corrected only, as a regression guard.
@@ -25,7 +25,9 @@
 //          swing's hardening (see verify_oscillating_plate's notes); most of it comes from
 //          SPH's low-energy (hourglass) modes: plate_linear_hourglass_stiffness_10 adds the
 //          hourglass stiffness (gamma = 10) at the same resolutions, and gamma = 2 and 20 at
-//          H/dx = 10 show how much the period at one resolution depends on gamma.
+//          H/dx = 10 show how much the period at one resolution depends on gamma. The default
+//          full run does H/dx = 10 only (gamma = 0, 2, 10, 20); --plate-linear-study runs the
+//          series (H/dx = 8, 10, 12, 16) with their fitted orders.
 // What it should show: the errors and fitted orders (reported, not judged: only the Kirsch
 // order is a target); in quick mode, guards on what the coarse runs reach.
 #include "convergence.hpp"
@@ -184,9 +186,16 @@ int main(int argc, char** argv) {
     // The linear plate (see plate_period), corrected, H/dx = 8 .. 16: without (gamma = 0) and
     // with the hourglass stiffness, then gamma's effect at H/dx = 10 (the stabilisation is
     // consistent, so its effect falls with dx, but at a given dx the period depends on gamma).
+    // The series at H/dx = 8, 10, 12, 16 with --plate-linear-study (about 170 s of make
+    // verify's 15 minutes otherwise; make verify at bf7a389 measured them: plate_linear 0.2785 /
+    // 0.2711 / 0.2669 / 0.2626 s, order 1.83; with gamma = 10 0.2595 / 0.2587 / 0.2581 /
+    // 0.2573 s, order 1.90); the default full run keeps H/dx = 10, where gamma's effect shows.
+    const std::vector<int> linear_n = has_flag(argc, argv, "--plate-linear-study")
+                                          ? std::vector<int>{8, 10, 12, 16}
+                                          : std::vector<int>{10};
     auto linear_series = [&](const std::string& name, double gamma) {
       ConvergenceTable tl(name, "dx/H", "|T - T_ref| / T_ref");
-      for (int n : {8, 10, 12, 16}) {
+      for (int n : linear_n) {
         long steps = 0;
         const double T = plate_period(n, true, steps, true, gamma);
         std::printf("%s H/dx %d: period %.4f s (%ld steps)\n", name.c_str(), n, T, steps);
@@ -198,6 +207,7 @@ int main(int argc, char** argv) {
             std::to_string(gamma);
         r.info(name + "/signed_error" + hn, T / T_ref - 1.0, "-");
       }
+      if (linear_n.size() < 2) return;
       std::printf("%s", tl.text().c_str());
       try {
         const ConvergenceFit f = tl.fit();

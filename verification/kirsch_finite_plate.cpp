@@ -24,6 +24,9 @@
 // free-surface row left out) reads 3.255 at 16.5 (+0.5 %), so it is the surface row's stress
 // (kirsch_surface_operator) that pulls the extrapolated edge value down, and a finer default
 // would not meet the target with margin; the default stays at 10.5 (58 s).
+// With free-surface ghosts across the hole edge (--ghosts; lib/hole_ghosts.hpp, not the seed's
+// method; the full default run adds it as kirsch_finite_plate_ghosts, judged the same way):
+// a/dx 10.5 3.267 vs Ktg 3.237 (+0.9 %, 47 s), 4.5 (quick) 3.323 (+2.9 %).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>

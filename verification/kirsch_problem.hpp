@@ -31,6 +31,11 @@
 // records first_ring_rms_*), so the recovery is not used for the judged values. (Using a
 // curvature-corrected gradient in the dynamics instead is not variational and a surface
 // flutter grows: tried, a run of a/dx 8.5 fails at step 1693.)
+// What closes it: free-surface ghosts across the edge (Case::ghosts, lib/hole_ghosts.hpp; not
+// the seed's method): the edge rows then see a centred support and the traction-free condition
+// sits on the edge. verify_kirsch --n N --ghosts: a/dx 8.5 side -3.010 p, roof 1.001 p, L2
+// 0.0173; 18.5: -3.005 p, 1.005 p, 0.0046 (free edge: -2.761 / 0.911 / 0.0397 and -2.831 /
+// 0.905 / 0.0149); the check kirsch_ghosts judges them at a/dx 24.5.
 // The particles behind it are within 2 % of exact, and the fit through particles 2 to 6
 // (records *_fit_particles_2_6, diagnostic) gives -2.978 p and 1.016 p; the judged fit through
 // particles 1 to 5 gives the free-surface row the largest weight and amplifies its error.
