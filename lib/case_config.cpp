@@ -126,6 +126,13 @@ void read_numerics(CaseReader& r, CaseConfig& c) {
   n.min_distance = s.number("min_distance", n.min_distance, Range::closed_open(0.0, 1.0));
   n.artificial_heat = s.boolean("artificial_heat", n.artificial_heat);
   n.correction_cap = s.number("correction_cap", n.correction_cap, Range::positive());
+  // Free-surface ghosts across every hole flaw's edge (lib/hole_ghosts.hpp; not the seed's).
+  if (s.boolean("hole_ghosts", false)) {
+    for (const Flaw& f : c.specimen.flaws)
+      if (f.type == FlawType::Hole) c.setup.ghost_holes.push_back(GhostHole{f.centre, f.radius});
+    if (c.setup.ghost_holes.empty())
+      s.fail("hole_ghosts", "the case has no hole flaw to put them on");
+  }
   s.finish();
 }
 

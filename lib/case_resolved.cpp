@@ -82,6 +82,7 @@ std::string resolved_toml(const CaseConfig& c, const Derived& d, const Specimen*
            {"viscosity_beta", n.beta},
            {"hourglass_alpha", n.hourglass},
            {"hourglass_stiffness", n.hourglass_stiffness},
+           {"hole_ghosts", !s.ghost_holes.empty()},
            {"heat_g1", n.heat_g1},
            {"heat_g2", n.heat_g2},
            {"artificial_stress", n.artificial_stress},

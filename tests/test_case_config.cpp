@@ -99,3 +99,15 @@ TEST(CaseConfig, ResolvedConfigReadsBackAsTheSameCase) {
   EXPECT_EQ(b.output.fields.size(), vtu_field_names().size());
   EXPECT_EQ(build_specimen(b.specimen).points.size(), sp.points.size());
 }
+
+TEST(CaseConfig, HoleGhostsGoOnTheHoleFlawsAndNeedOne) {
+  const std::string ex4 = SPHROCK_SOURCE_DIR "/cases/example4_circular_hole.toml";
+  EXPECT_TRUE(load_case(ex4).setup.ghost_holes.empty());  // off by default (the seed's method)
+  const CaseConfig c = load_case(ex4, {"numerics.hole_ghosts=true"});
+  ASSERT_EQ(c.setup.ghost_holes.size(), 1u);
+  EXPECT_DOUBLE_EQ(c.setup.ghost_holes[0].radius, c.specimen.flaws[0].radius);
+  EXPECT_EQ(c.setup.ghost_holes[0].centre, c.specimen.flaws[0].centre);
+  const std::string e = error_of(kExample1, {"numerics.hole_ghosts=true"});  // slots only
+  EXPECT_NE(e.find("numerics.hole_ghosts"), std::string::npos) << e;
+  EXPECT_NE(e.find("no hole flaw"), std::string::npos) << e;
+}
