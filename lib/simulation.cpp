@@ -135,9 +135,6 @@ const Setup& Simulation::setup() const {
 Index Simulation::setup_index(std::size_t i) const {
   return impl_->id.at(i);
 }
-const Mat2& Simulation::velocity_gradient_at(std::size_t i) const {
-  return impl_->L.at(i);
-}
 std::size_t Simulation::current_index(Index s) const {
   return impl_->where.at(s);
 }

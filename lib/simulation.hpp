@@ -162,8 +162,6 @@ class Simulation {
   Index setup_index(std::size_t i) const;
   std::size_t current_index(Index setup_index) const;
   std::size_t bytes() const;  // memory held by the solver (particles, lists, work arrays)
-  // Velocity gradient of real particle i from the last rate evaluation (L_ab = dv_a/dx_b).
-  const Mat2& velocity_gradient_at(std::size_t i) const;
 
  private:
   struct Impl;
