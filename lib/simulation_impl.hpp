@@ -6,8 +6,8 @@
 
 #include "artificial.hpp"
 #include "boundary.hpp"
-#include "hole_ghosts.hpp"
 #include "damage.hpp"
+#include "hole_ghosts.hpp"
 #include "homogeneous_compression.hpp"
 #include "integrators.hpp"
 #include "interactions.hpp"
