@@ -4,8 +4,10 @@
 // remote stress).
 //
 // Run:    build/verification/verify_kirsch_finite_plate [--quick] [--out DIR] [--n N]
-//         [--alpha A] [--trace K]
-//   full: a / dx = 10.5; quick: a / dx = 4.5 (a regression guard of what is reached there).
+//         [--alpha A] [--trace K] [--ghosts]
+//   full: a / dx = 10.5; quick: a / dx = 4.5 (a regression guard of what is reached there);
+//   both run the free hole edge (kirsch_finite_plate) and the ghost edge (*_ghosts); --n N runs
+//   the free edge only, --ghosts the ghost edge only.
 // What it does: plate W = 8a wide (d/W about 0.25, the exact value from the particle faces),
 // H = 2W tall, plane strain, E 10 GPa, nu 0.25; particles on rings about the hole out to
 // r = 3a, a square lattice beyond; the top and bottom platens shorten it by 1e-4 H (a
@@ -167,7 +169,8 @@ int run_plate(int argc, char** argv, const std::string& dir, bool quick, int n_e
       .note =
       "the same extrapolation through particles 2 to 6 (free-surface row left out); "
       "diagnostic, not the judged value";
-  {  // the recovered stress (lib/stress_recovery.hpp), diagnostic as in verify_kirsch
+  if (!ghosts) {  // the recovered stress (lib/stress_recovery.hpp), diagnostic as in verify_kirsch
+                  // (with ghosts it would repeat the particles' values: see kirsch_measure.hpp)
     const std::vector<Mat2> sr = recovered_stress(sim);
     const kirsch::Profile ra = kirsch::ray(P, n, k, sg, Vec2(1, 0), dx, &sr),
                           rb = kirsch::ray(P, n, k, sg, Vec2(-1, 0), dx, &sr);

@@ -228,7 +228,9 @@ inline Measured measure(const Simulation& sim, const Case& c, const std::string&
   }
   m.tensile_end = sign_change(axis.r, axis.tt);
   std::vector<Mat2> sr;
-  if (c.numerics.kernel_correction) {
+  // (Not with ghosts: the recovery leaves particles with virtual neighbours, the whole edge
+  // region, as they are, and would only repeat the particles' values.)
+  if (c.numerics.kernel_correction && !c.ghosts) {
     sr = recovered_stress(sim);
     const Profile ra = ray(P, n, k, c.p, Vec2(0, 1), dx, &sr),
                   rb = ray(P, n, k, c.p, Vec2(0, -1), dx, &sr),
