@@ -216,15 +216,17 @@ void displacement_gradient(const PairInputs& in, const NeighborList& nl, const P
 template <class K>
 void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairParams& p,
                      std::size_t n, Vec2* a, double* de, const PairKernel* pk, std::size_t n_pk,
-                     const PairBlocks* blocks) {
+                     const PairBlocks* blocks, bool seeded) {
   const double rs2 = p.support * p.support;
   const double eps_h2 = 0.01 * p.h * p.h;
   const double inv_w_dx = 1.0 / p.w_dx;
   const KernelAt<K> ker(p.h);
+  if (!seeded) {
 #pragma omp parallel for schedule(static) if (n > p.parallel_min)
-  for (std::size_t i = 0; i < n; ++i) {
-    a[i].setZero();
-    de[i] = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      a[i].setZero();
+      de[i] = 0.0;
+    }
   }
   auto begin = [&](std::size_t i) SPHROCK_INLINE {
     return AccB{
@@ -330,7 +332,7 @@ void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairPar
                                      PairKernel*, const PairBlocks*, Mat2*);                    \
   template void momentum_energy<K>(const PairInputs&, const NeighborList&, const PairParams&,   \
                                    std::size_t, Vec2*, double*, const PairKernel*, std::size_t, \
-                                   const PairBlocks*);
+                                   const PairBlocks*, bool);
 SPHROCK_INSTANTIATE(QuinticSpline<2>)
 SPHROCK_INSTANTIATE(CubicSpline<2>)
 SPHROCK_INSTANTIATE(WendlandC2<2>)

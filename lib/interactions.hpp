@@ -21,7 +21,7 @@
 //                         - (Pi_ij + Pi~_ij) I + w_ij f_ij^n (R_i + R_j) ] . grad_i W_ij
 //             (+ F~_ij / (m_i m_j), the non-affine stiffness, when on)
 //             (+ type I repulsion, boundary.hpp)
-//   de_i/dt = sigma_i : L_i / rho_i  (stress power, added by the caller)
+//   de_i/dt = sigma_i : L_i / rho_i  (stress power, the caller's seed of de)
 //             + 1/2 sum_j m_j v_ij . [ (Pi_ij + Pi~_ij) I - w_ij f_ij^n (R_i + R_j) ] . grad_i W_ij
 //             (+ artificial heat)
 // The stress term is the seed's eq. (18), (sigma_i + sigma_j)/(rho_i rho_j), written in the
@@ -112,10 +112,11 @@ void displacement_gradient(const PairInputs& in, const NeighborList& nl, const P
 // Pass B for i < n (all particles whose force is wanted: real ones and the platens' virtual ones).
 // pk: pass A's PairKernel per entry at the same positions, valid for i < n_pk (the kernel and
 // the square root are then not evaluated again; the same values, bit for bit); blocks: the
-// symmetric form (the same blocks as pass A's when pk is given).
+// symmetric form (the same blocks as pass A's when pk is given). The sums are added to a and de,
+// zeroed first unless seeded (then they hold the caller's starting values for i < n).
 template <class K>
 void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairParams& p,
                      std::size_t n, Vec2* a, double* de, const PairKernel* pk = nullptr,
-                     std::size_t n_pk = 0, const PairBlocks* blocks = nullptr);
+                     std::size_t n_pk = 0, const PairBlocks* blocks = nullptr, bool seeded = false);
 
 }  // namespace sphrock

@@ -41,6 +41,12 @@ struct StressRate {
 StressRate jaumann_rate(const Mat2& sigma, double sigma_zz, const Mat2& L, const Elastic& e,
                         PlaneMode plane);
 
+// Stress power per unit mass sigma : L / rho [W/kg], the energy equation's stress part
+// (sigma_zz D_zz adds nothing: D_zz = 0 in plane strain, sigma_zz = 0 in plane stress).
+inline double stress_power(const Mat2& sigma, const Mat2& L, double rho) {
+  return sigma.cwiseProduct(L).sum() / rho;
+}
+
 // Stored elastic energy per unit volume [J/m^3] of a stress state (3D deviator and pressure).
 double strain_energy_density(const Mat2& sigma, double sigma_zz, const Elastic& e);
 

@@ -120,13 +120,10 @@ struct Simulation::Impl {
   // Particle volumes m / rho of the state now in the arrays (the pair loops read V_j).
   void volumes();
 
-  void stress_rates();
-
-  // Stress power sigma : L / rho (plus sigma_zz D_zz in plane strain is zero, in plane stress
-  // sigma_zz = 0): the energy equation's stress part, exact dual of the momentum stress term.
-  void stress_power();
-
-  void pair_stress_terms();
+  // Between the passes, per particle: pass B's inputs (sigma Lc, the artificial stress, the
+  // heat coefficient), a = 0, de = the stress power sigma : L / rho (material.hpp), and the
+  // Jaumann stress rate.
+  void particle_terms();
 
   // Velocity damping (a -= damping v, for quasi-static runs) and imposed particles.
   void body_terms();

@@ -83,13 +83,11 @@ void Simulation::Impl::rates(double tt) {
     Lc[n_real + g] << M(0, 0), -M(0, 1), -M(1, 0), M(1, 1);
   });
   if (ghosts.enabled()) ghosts.copy_correction(p, Lc, divv, n_real + platens.count());
-  stress_rates();
-  pair_stress_terms();
+  particle_terms();
   with_kernel_2d(kk, [&](auto k) {
     momentum_energy<decltype(k)>(in, nl, pp, p.size(), a.data(), de.data(), pk.data(), n_real,
-                                 &blocks);
+                                 &blocks, /*seeded=*/true);
   });
-  stress_power();
   body_terms();
 }
 
@@ -99,12 +97,29 @@ void Simulation::Impl::volumes() {
   for (std::size_t i = 0; i < n; ++i) vol[i] = p.m[i] / p.rho[i];
 }
 
-void Simulation::Impl::stress_rates() {
+// One loop over the particles between the passes (one parallel region: at the plate's 1593
+// particles each region's fork and barrier cost about as much as a per-particle stage).
+void Simulation::Impl::particle_terms() {
+  const std::size_t n = p.size();
   const PlaneMode plane = setup.numerics.plane;
   const bool frozen =
       setup.material.enable_damage && setup.material.damage_rule == DamageRule::Seed;
-#pragma omp parallel for schedule(static) if (n_real > pp.parallel_min)
-  for (std::size_t i = 0; i < n_real; ++i) {
+  const bool as = pp.art_stress;
+  const double eps = setup.numerics.artificial_stress_eps;
+#pragma omp parallel for schedule(static) if (n > pp.parallel_min)
+  for (std::size_t i = 0; i < n; ++i) {
+    // Pass B's per-particle inputs.
+    Q[i] = pp.correction && p.kind[i] != Kind::BoundaryI ? Mat2(p.sigma[i] * Lc[i]) : p.sigma[i];
+    R[i] = as ? artificial_stress(p.sigma[i], p.rho[i], eps) : Mat2::Zero();
+    qh[i] = pp.heat ? heat_coefficient(h, c, divv[i], pp.g1, pp.g2) : 0.0;
+    a[i].setZero();
+    if (i >= n_real) {
+      de[i] = 0.0;
+      continue;
+    }
+    // The energy equation's stress part, the seed of pass B's energy sums.
+    de[i] = stress_power(p.sigma[i], L[i], p.rho[i]);
+    // The Jaumann stress rate (frozen for failed particles under the seed's damage rule).
     if (frozen && p.D[i] == 0.0) {
       dsigma[i].setZero();
       dszz[i] = 0.0;
@@ -113,24 +128,6 @@ void Simulation::Impl::stress_rates() {
     const StressRate r = jaumann_rate(p.sigma[i], p.sigma_zz[i], L[i], el, plane);
     dsigma[i] = r.dsigma;
     dszz[i] = r.dsigma_zz;
-  }
-}
-
-void Simulation::Impl::stress_power() {
-#pragma omp parallel for schedule(static) if (n_real > pp.parallel_min)
-  for (std::size_t i = 0; i < n_real; ++i)
-    de[i] += (p.sigma[i].cwiseProduct(L[i])).sum() / p.rho[i];
-}
-
-void Simulation::Impl::pair_stress_terms() {
-  const std::size_t n = p.size();
-  const bool as = pp.art_stress;
-  const double eps = setup.numerics.artificial_stress_eps;
-#pragma omp parallel for schedule(static) if (n > pp.parallel_min)
-  for (std::size_t i = 0; i < n; ++i) {
-    Q[i] = pp.correction && p.kind[i] != Kind::BoundaryI ? Mat2(p.sigma[i] * Lc[i]) : p.sigma[i];
-    R[i] = as ? artificial_stress(p.sigma[i], p.rho[i], eps) : Mat2::Zero();
-    qh[i] = pp.heat ? heat_coefficient(h, c, divv[i], pp.g1, pp.g2) : 0.0;
   }
 }
 
