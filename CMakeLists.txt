@@ -12,6 +12,12 @@ endif()
 option(SPHROCK_WERROR "Treat warnings as errors (CI)" OFF)
 option(SPHROCK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SPHROCK_BENCH "Build the Google Benchmark programs" ON)
+# Code for this machine's instruction set (AVX2, AVX-512, FMA where it has them): the elastic
+# step runs about 10 % faster (bench_solver ElasticStep/1, interleaved with a build without it).
+# The binaries then run only on machines with the same instructions: turn it off to build for
+# another machine. Global, not per target: Eigen's fixed-size types must have one alignment in
+# every file.
+option(SPHROCK_NATIVE "Compile for the building machine's CPU (-march=native)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
@@ -23,6 +29,19 @@ add_library(sphrock_warnings INTERFACE)
 target_compile_options(sphrock_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(SPHROCK_WERROR)
   target_compile_options(sphrock_warnings INTERFACE -Werror)
+endif()
+if(SPHROCK_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native SPHROCK_HAS_MARCH_NATIVE)
+  if(SPHROCK_HAS_MARCH_NATIVE)
+    add_compile_options(-march=native)
+    # GCC 12's own AVX-512 header initialises a register from itself (`__m256d __Y = __Y;` in
+    # avx512fintrin.h, GCC bug 105593, fixed in GCC 13), which -Wmaybe-uninitialized reports
+    # wherever Eigen's AVX-512 reductions are inlined (dynamic-size products).
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+      target_compile_options(sphrock_warnings INTERFACE -Wno-maybe-uninitialized)
+    endif()
+  endif()
 endif()
 if(SPHROCK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
