@@ -6,12 +6,19 @@ install it with `bash tools/deps.sh --pysph` or `apt-get install -y python3-pysp
 STEPS + 100 and for 100 steps (the difference removes start-up and Cython compilation), runs
 sphrock's bench_solver on the same set-up (1593 particles, cubic spline, h = 1.3 dx, 2 threads),
 and prints both particle-steps per second and their ratio (target: sphrock >= 10x PySPH).
+The two alternate, ROUNDS times (PySPH, sphrock, PySPH, ...): on a shared machine whose speed
+moves by tens of per cent within a minute, one pair of timings says little. Each round's ratio
+is printed; the target is judged on the median of the rounds' ratios, and how many rounds met it
+is printed beside it.
 
-Run:   reports/bench_pysph.py [--build build] [--steps 1000]
+Run:   reports/bench_pysph.py [--build build] [--steps 1000] [--rounds 5]
+Shows: per round PySPH's and sphrock's particle-steps per second (serial and 2 threads) and the
+       ratios; then the medians and PASS/MISS of the 10x target on the median threaded ratio.
 """
 import argparse
 import json
 import os
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -30,31 +37,53 @@ def time_pysph(steps, outdir):
     return time.perf_counter() - t0
 
 
+def time_sphrock(build):
+    """{'serial': rate, 'threaded': rate, 'bytes': bytes per particle} of one bench_solver run."""
+    bench = os.path.join(build, "bench", "bench_solver")
+    out = subprocess.run([bench, "--benchmark_filter=BM_ElasticStep(Threaded)?/1/",
+                          "--benchmark_format=json"],
+                         check=True, capture_output=True, text=True).stdout
+    r = {}
+    for b in json.loads(out)["benchmarks"]:
+        r["threaded" if "Threaded" in b["name"] else "serial"] = b["items_per_second"]
+        r["bytes"] = b["bytes_per_particle"]
+    return r
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--build", default="build")
     ap.add_argument("--steps", type=int, default=1000)
+    ap.add_argument("--rounds", type=int, default=5)
     a = ap.parse_args()
     if not os.path.exists(EXAMPLE):
         sys.exit("PySPH not installed: apt-get install -y python3-pysph (or tools/deps.sh --pysph)")
+    rows = []
     with tempfile.TemporaryDirectory() as d:
         time_pysph(10, d)  # compile and cache the Cython extension
-        t_short = time_pysph(100, d)
-        t_long = time_pysph(100 + a.steps, d)
-    pysph_rate = PARTICLES * a.steps / (t_long - t_short)
-    bench = os.path.join(a.build, "bench", "bench_solver")
-    out = subprocess.run([bench, "--benchmark_filter=BM_ElasticStep(Threaded)?/1/",
-                          "--benchmark_format=json"],
-                         check=True, capture_output=True, text=True).stdout
-    print(f"PySPH 1.0b1 --openmp: {a.steps} steps in {t_long - t_short:.2f} s "
-          f"= {pysph_rate / 1e6:.3f} M particle-steps/s ({PARTICLES} particles)")
-    for b in json.loads(out)["benchmarks"]:
-        ours = b["items_per_second"]
-        how = ("2 threads from 512 particles" if "Threaded" in b["name"]
-               else "default numerics: serial below 4096 particles")
-        print(f"sphrock bench_solver ({how}): {ours / 1e6:.3f} M particle-steps/s, "
-              f"{b['bytes_per_particle']:.0f} bytes/particle; "
-              f"ratio sphrock / PySPH: {ours / pysph_rate:.2f} (target >= 10)")
+        for k in range(a.rounds):
+            t_short = time_pysph(100, d)
+            t_long = time_pysph(100 + a.steps, d)
+            pysph_rate = PARTICLES * a.steps / (t_long - t_short)
+            ours = time_sphrock(a.build)
+            rows.append((pysph_rate, ours))
+            print(f"round {k + 1}: PySPH 1.0b1 --openmp {pysph_rate / 1e6:.3f} M particle-steps/s "
+                  f"({a.steps} steps in {t_long - t_short:.2f} s); sphrock serial "
+                  f"{ours['serial'] / 1e6:.3f} M/s ({ours['serial'] / pysph_rate:.2f}x), "
+                  f"2 threads {ours['threaded'] / 1e6:.3f} M/s "
+                  f"({ours['threaded'] / pysph_rate:.2f}x)", flush=True)
+    med = statistics.median
+    ratio_s = [o["serial"] / r for r, o in rows]
+    ratio_t = [o["threaded"] / r for r, o in rows]
+    met = sum(x >= 10.0 for x in ratio_t)
+    print(f"medians of {a.rounds} rounds ({PARTICLES} particles, {rows[-1][1]['bytes']:.0f} "
+          f"bytes/particle): PySPH {med(r for r, _ in rows) / 1e6:.3f} M/s; sphrock serial "
+          f"{med(o['serial'] for _, o in rows) / 1e6:.3f} M/s (default numerics: serial below "
+          f"4096 particles), ratio {med(ratio_s):.2f}; 2 threads from 512 particles "
+          f"{med(o['threaded'] for _, o in rows) / 1e6:.3f} M/s, ratio {med(ratio_t):.2f}")
+    print(f"{'PASS' if med(ratio_t) >= 10.0 else 'MISS'} sphrock / PySPH (2 threads) median "
+          f"{med(ratio_t):.2f}x (target >= 10x; met in {met} of {a.rounds} rounds, "
+          f"range {min(ratio_t):.2f}-{max(ratio_t):.2f}x)")
 
 
 if __name__ == "__main__":
