@@ -5,7 +5,7 @@
 // kernel reach, see plate_problem.hpp), artificial stress on (eps 0.3, n 4), viscosity
 // alpha = beta = 1).
 //
-// Run:   build/verification/verify_oscillating_plate [--quick] [--out DIR] [--periods P]
+// Run:   build/verification/verify_oscillating_plate [--help] [--quick] [--out DIR] [--periods P]
 //        [--kernel quintic|cubic] [--h-over-dx H] [--artificial-stress-eps E] [--vf V] [--dx D]
 //        [--hourglass A] [--hourglass-stiffness G] [--alpha A] [--correction-cap C]
 //        [--no-correction] (studies)
@@ -53,21 +53,10 @@
 //          tensile instability comes back (0.47 dx), and eps 0.2 fails there (t = 0.086 s).
 //          The large-amplitude plate needs Gray et al.'s artificial stress, and its softening
 //          stays: the 5 % target is not reached at either resolution.
-// Hourglass control (the full default run adds it as cubic_hourglass_stiffness_10/*, judged
-//        against the same targets; lib/artificial.hpp): the same plate with the hourglass
-//        stiffness gamma = 10 and viscosity alpha_hg = 1 in place of the artificial stress:
-//        0.2582 s (+0.67 %), smallest pair distance 0.91 dx, 5.5 periods, energy drift 2.7e-7
-//        (--hourglass 1 --hourglass-stiffness 10 --artificial-stress-eps 0); the quintic
-//        (h = 1.0 dx) with the same flags and --kernel quintic: 0.2584 s (+0.76 %), 0.918 dx,
-//        5.5 periods, decay 0.00093 per period, drift 1.7e-7 (8.5 min beside another run, so
-//        not in make verify's 15 minutes; measured 2026-12-13); with the artificial
-//        stress kept (eps 0.3) 0.2639 s (+2.9 %). The stiffness alone (no hourglass viscosity)
-//        clumps at t = 0.040 s. What it depends on (verify_convergence, small amplitude): at
-//        H/dx = 10, gamma = 0 / 2 / 10 / 20 give +5.7 / +4.4 / +0.9 / -2.8 % (it stiffens the
-//        free-surface rows too, where the gradients are first order), at gamma = 10 the error
-//        falls with dx (+1.2 / +0.9 / +0.6 / +0.3 % at H/dx = 8 / 10 / 12 / 16, fitted order
-//        1.9): the value at one resolution depends on gamma, the limit does not. Not the seed's
-//        method (off by default); the seed-method records above stay the judged plate targets too.
+// Hourglass control: the same plate with the hourglass viscosity and stiffness in place of the
+//        artificial stress meets the targets with both kernels: verify_oscillating_plate_hourglass
+//        (its own check, oscillating_plate_hourglass, in make verify; plate_run.hpp is the run
+//        both programs share).
 // --quick: dx = 4 mm (5 rows), 0.8 of a period, a regression guard only (the half period from
 //        the first zero crossing, bounded by what that resolution reached, and the pair distance);
 //        full: dx = 2 mm, 5.6 periods, judged against the targets above.
@@ -77,98 +66,21 @@
 #include <vector>
 
 #include "common.hpp"
-#include "plate_problem.hpp"
-#include "results.hpp"
-#include "simulation.hpp"
+#include "plate_run.hpp"
 
 using namespace sphrock;
-
-namespace {
-
-constexpr double kT_thin = 0.254;  // the thin-plate value (0.2541 s unrounded)
-constexpr double kT_pysph = 0.29;  // PySPH 1.0b1 on its own set-up (REFERENCES.md section 4)
-
-// Study overrides (0 = the set-up's value): h / dx and the artificial-stress epsilon.
-struct Study {
-  double h_over_dx = 0.0, eps = -1.0;
-  double alpha = -1.0, cap = -1.0, hourglass = -1.0,
-         hg_stiffness = -1.0;  // viscosity alpha (= beta), cap, alpha_hg
-  bool correction = true;
-  double vf = analytic::OscillatingPlate().Vf;  // V_f (Gray et al.'s 0.05)
-};
-
-void run_case(Results& res, KernelKind kernel, double dx, double periods, bool quick,
-              const Study& st, const std::string& variant = "") {
-  const std::string tag = kernel_name(kernel) + variant;
-  verify::PlateProblem pb = verify::oscillating_plate(dx, kernel, st.correction, st.vf);
-  if (st.h_over_dx > 0) pb.setup.numerics.h_over_dx = st.h_over_dx;
-  if (st.eps >= 0) pb.setup.numerics.artificial_stress_eps = st.eps;
-  if (st.alpha >= 0) pb.setup.numerics.alpha = pb.setup.numerics.beta = st.alpha;
-  if (st.cap > 0) pb.setup.numerics.correction_cap = st.cap;
-  if (st.hourglass >= 0) pb.setup.numerics.hourglass = st.hourglass;
-  if (st.hg_stiffness >= 0) pb.setup.numerics.hourglass_stiffness = st.hg_stiffness;
-  Simulation sim(pb.setup);
-
-  std::vector<double> ts, uy;
-  double dmin = 1e300, E0 = 0.0;
-  const double t_end = periods * kT_thin;
-  while (sim.report().time < t_end) {
-    sim.step();
-    const StepReport& r = sim.report();
-    if (r.step == 1) E0 = r.kinetic_energy + r.internal_energy;
-    dmin = std::min(dmin, r.min_pair_distance);
-    const double u = verify::tip_deflection(sim, pb.tip);
-    ts.push_back(r.time);
-    uy.push_back(u);
-  }
-  const StepReport& r = sim.report();
-  const std::vector<double> z = verify::zero_crossings(ts, uy);
-  double period = std::nan("");
-  if (z.size() >= 2) period = 2.0 * (z.back() - z.front()) / static_cast<double>(z.size() - 1);
-  // Positive peaks between crossings: amplitude decay per period.
-  std::vector<double> peaks;
-  for (std::size_t c = 0; c + 1 <= z.size(); ++c) {
-    const double a = c == 0 ? 0.0 : z[c - 1], b = z[c];
-    double pk = 0.0;
-    for (std::size_t kx = 0; kx < ts.size(); ++kx)
-      if (ts[kx] > a && ts[kx] < b) pk = std::max(pk, uy[kx]);
-    if (pk > 0.0) peaks.push_back(pk);
-  }
-  double decay = std::nan("");
-  if (peaks.size() >= 2)
-    decay =
-        1.0 - std::pow(peaks.back() / peaks.front(), 1.0 / static_cast<double>(peaks.size() - 1));
-  const double E1 = r.kinetic_energy + r.internal_energy;
-  if (quick) {
-    // Regression guard at the coarse quick resolution (5 rows): twice the first zero crossing,
-    // measured 0.329 s (cubic) and 0.324 s (quintic); bound 5 % above the larger.
-    const double t_half = z.empty() ? std::nan("") : 2.0 * z[0];
-    res.at_most(tag + "/quick_period_from_first_crossing", t_half, 0.345, "s").note =
-        "regression guard at dx = 4 mm, not the target (the full run judges 0.254 s within 5 %)";
-  } else {
-    const double T_ref = verify::plate_reference_period();
-    res.relative(tag + "/period", period, T_ref, 0.05, "s").note = verify::kPlateReferenceNote;
-    res.info(tag + "/period_vs_thin_plate", period / kT_thin - 1.0, "-").note =
-        "relative difference from the uncorrected thin-plate value 0.254 s";
-    res.at_most(tag + "/period_error_vs_pysph_error", std::abs(period - T_ref) / T_ref,
-                std::abs(kT_pysph - T_ref) / T_ref, "-")
-        .note = "closer to the reference than PySPH's 0.29 s";
-  }
-  res.at_least(tag + "/min_pair_distance_over_dx", dmin / dx, 0.5, "-");
-  if (!quick)
-    res.at_least(tag + "/periods_simulated", 0.5 * static_cast<double>(z.size()), 5.0, "-");
-  res.info(tag + "/first_amplitude", peaks.empty() ? 0.0 : peaks.front(), "m");
-  res.info(tag + "/amplitude_decay_per_period", decay, "-");
-  res.info(tag + "/total_energy_drift", (E1 - E0) / E0, "-");
-  res.info(tag + "/mechanical_energy_left", (r.kinetic_energy + r.strain_energy) / E0, "-");
-  res.info(tag + "/steps", static_cast<double>(r.step), "-");
-  std::printf("%s: %zu crossings (first %.4f s), period %.4f s, %ld steps, %zu particles\n",
-              tag.c_str(), z.size(), z.empty() ? 0.0 : z[0], period, r.step, sim.real_count());
-}
-
-}  // namespace
+using namespace sphrock::verify;
 
 int main(int argc, char** argv) {
+  if (has_flag(argc, argv, "--help")) {
+    std::printf(
+        "usage: verify_oscillating_plate [--quick] [--out DIR] [--periods P] [--kernel "
+        "quintic|cubic] [--dx D] [--vf V] [--h-over-dx H] [--artificial-stress-eps E] "
+        "[--alpha A] [--correction-cap C] [--hourglass A] [--hourglass-stiffness G] "
+        "[--no-correction]\n(see the file's header; the hourglass-controlled plate is "
+        "verify_oscillating_plate_hourglass)\n");
+    return 0;
+  }
   const bool quick = has_flag(argc, argv, "--quick");
   Results res("oscillating_plate");
   // --dx D: another spacing (a study; the records say so in their meta).
@@ -198,18 +110,8 @@ int main(int argc, char** argv) {
   res.meta("periods_run", std::to_string(periods));
   for (KernelKind k : {KernelKind::Quintic, KernelKind::Cubic})
     if (only.empty() || only == kernel_name(k)) run_case(res, k, dx, periods, quick, st);
-  // The same plate with the hourglass stiffness (gamma = 10) and viscosity (alpha_hg = 1) in
-  // place of the artificial stress (cubic; the full default run only).
-  bool study = !only.empty() || !vf.empty() || !st.correction;
-  for (const char* o : {"--dx", "--periods", "--h-over-dx", "--artificial-stress-eps", "--alpha",
-                        "--correction-cap", "--hourglass", "--hourglass-stiffness"})
-    study = study || !option_value(argc, argv, o, "").empty();
-  if (!quick && !study) {
-    Study hv = st;
-    hv.hourglass = 1.0, hv.hg_stiffness = 10.0, hv.eps = 0.0;
-    run_case(res, KernelKind::Cubic, dx, periods, false, hv, "_hourglass_stiffness_10");
-  }
   res.info("pysph_1.0b1_period", kT_pysph, "s").note =
-      "PySPH oscillating_plate.py on its own set-up, REFERENCES.md section 4 (not rerun here)";
+      "PySPH oscillating_plate.py on its own set-up, REFERENCES.md section 4 (measured again by "
+      "make bench: reports/bench_pysph.py)";
   return res.write(argc, argv);
 }
