@@ -11,9 +11,11 @@ moves by tens of per cent within a minute, one pair of timings says little. Each
 is printed; the target is judged on the median of the rounds' ratios, and how many rounds met it
 is printed beside it.
 
-Run:   reports/bench_pysph.py [--build build] [--steps 1000] [--rounds 5]
+Run:   reports/bench_pysph.py [--build build] [--steps 1000] [--rounds 5] [--period-tf 0.8]
 Shows: per round PySPH's and sphrock's particle-steps per second (serial and 2 threads) and the
-       ratios; then the medians and PASS/MISS of the 10x target on the median threaded ratio.
+       ratios; PySPH's own period on its set-up, measured again (issue 3: about 0.29 s, 14 %
+       long; a 0.8 s run, about 5 minutes on 2 cores); then the medians and PASS/MISS of the 10x
+       target on the median threaded ratio.
 """
 import argparse
 import json
@@ -37,6 +39,29 @@ def time_pysph(steps, outdir):
     return time.perf_counter() - t0
 
 
+def pysph_period(outdir, tf):
+    """PySPH's own period on its set-up (issue 3: measured again in the benchmark run): runs the
+    example to tf with output every 200 steps (2 ms), reads the tip's middle particle
+    (amplitude_idx, the example's own choice) from the output files and returns (period,
+    crossing times): twice the mean spacing of the zero crossings of its vertical displacement,
+    as verify_oscillating_plate measures sphrock's."""
+    env = dict(os.environ, OMP_NUM_THREADS="2")
+    cmd = ["/usr/bin/python3", EXAMPLE, "--openmp", "--tf", str(tf), "--pfreq", "200",
+           "-d", outdir]
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+    from pysph.solver.utils import get_files, iter_output
+    t, y = [], []
+    for sd, plate in iter_output(get_files(outdir, "oscillating_plate"), "plate"):
+        t.append(sd["t"])
+        y.append(plate.y[plate.amplitude_idx[0]])
+    u = [v - y[0] for v in y]
+    z = [t[k] - u[k] * (t[k + 1] - t[k]) / (u[k + 1] - u[k])
+         for k in range(1, len(u) - 1) if u[k] != 0 and u[k] * u[k + 1] <= 0]
+    if len(z) < 2:
+        return float("nan"), z
+    return 2.0 * (z[-1] - z[0]) / (len(z) - 1), z
+
+
 def time_sphrock(build):
     """{'serial': rate, 'threaded': rate, 'bytes': bytes per particle} of one bench_solver run."""
     bench = os.path.join(build, "bench", "bench_solver")
@@ -55,6 +80,8 @@ def main():
     ap.add_argument("--build", default="build")
     ap.add_argument("--steps", type=int, default=1000)
     ap.add_argument("--rounds", type=int, default=5)
+    ap.add_argument("--period-tf", type=float, default=0.8,
+                    help="simulated time of PySPH's period run (0: skip it)")
     a = ap.parse_args()
     if not os.path.exists(EXAMPLE):
         sys.exit("PySPH not installed: apt-get install -y python3-pysph (or tools/deps.sh --pysph)")
@@ -72,6 +99,13 @@ def main():
                   f"{ours['serial'] / 1e6:.3f} M/s ({ours['serial'] / pysph_rate:.2f}x), "
                   f"2 threads {ours['threaded'] / 1e6:.3f} M/s "
                   f"({ours['threaded'] / pysph_rate:.2f}x)", flush=True)
+        if a.period_tf > 0:
+            t0 = time.perf_counter()
+            T, z = pysph_period(os.path.join(d, "period"), a.period_tf)
+            print(f"PySPH 1.0b1 period on its own set-up (to t = {a.period_tf} s, "
+                  f"{time.perf_counter() - t0:.0f} s wall): {T:.4f} s, zero crossings at "
+                  + ", ".join(f"{x:.4f}" for x in z) + f" s; {T / 0.254 - 1:+.1%} of the thin-plate"
+                  f" 0.254 s, {T / 0.2565 - 1:+.1%} of the shear-corrected 0.2565 s", flush=True)
     med = statistics.median
     ratio_s = [o["serial"] / r for r, o in rows]
     ratio_t = [o["threaded"] / r for r, o in rows]
