@@ -64,9 +64,9 @@ void sweep(const NeighborList& nl, const PairBlocks* blocks, std::size_t n,
 // Accumulators of one particle i, with the values of i that every pair reads (held in
 // registers rather than reloaded after each store to j).
 struct AccA {
-  Mat2 L, B, M;
+  Mat2 L, B, M, H;
   double near2;
-  Vec2 x, v;
+  Vec2 x, v, u;
   double V, m;
   Kind kind;
 };
@@ -122,16 +122,20 @@ void velocity_gradient(const PairInputs& in, const NeighborList& nl, const PairP
   // then the correction applied once per particle, as sum V_j (v_j - v_i) (x) (Lc g) =
   // (sum V_j (v_j - v_i) (x) g) Lc^T, and likewise for drho.
   Mat2* Braw = scratch;
+  Mat2* Hd = in.H;  // the displacement gradients, when the hourglass stiffness is on
 #pragma omp parallel for schedule(static) if (n > p.parallel_min)
   for (std::size_t i = 0; i < n; ++i) {
     L[i].setZero();
     Lc[i].setZero();
     if (Braw) Braw[i].setZero();
+    if (Hd) Hd[i].setZero();
     nearest[i] = inf;
   }
   auto begin = [&](std::size_t i) SPHROCK_INLINE {
-    return AccA{Mat2::Zero(), Mat2::Zero(), Mat2::Zero(), inf,       in.x[i],
-                in.v[i],      in.V[i],      in.m[i],      in.kind[i]};
+    return AccA{
+        Mat2::Zero(), Mat2::Zero(), Mat2::Zero(), Mat2::Zero(),
+        inf,          in.x[i],      in.v[i],      Hd ? Vec2(in.x[i] - in.x0[i]) : Vec2::Zero(),
+        in.V[i],      in.m[i],      in.kind[i]};
   };
   auto pair = [&](AccA& acc, std::size_t, std::size_t k, std::size_t j, bool sym) SPHROCK_INLINE {
     const Kind ki = acc.kind, kj = in.kind[j];
@@ -168,48 +172,32 @@ void velocity_gradient(const PairInputs& in, const NeighborList& nl, const PairP
       Braw[j].noalias() -= (acc.m * g) * vji.transpose();
       if (p.correction) Lc[j].noalias() -= (Vi * g) * xij.transpose();
     }
+    if (Hd && ki == Kind::Real && kj == Kind::Real) {  // raw displacement gradient, real pairs
+      const Vec2 uji = Vec2(in.x[j] - in.x0[j]) - acc.u;
+      acc.H.noalias() += (in.V[j] * uji) * g.transpose();
+      if (sym) Hd[j].noalias() += (acc.V * uji) * g.transpose();
+    }
   };
   // Without scratch the raw B of i stays in its accumulator: finish i right away.
   auto commit = [&](std::size_t i, const AccA& acc) {
     L[i] += acc.L;
     Lc[i] += acc.M;
     nearest[i] = std::min(nearest[i], acc.near2);
+    if (Hd) Hd[i] += acc.H;
     if (Braw) {
       Braw[i] += acc.B;
     } else {
       finish_velocity_gradient(p, acc.B, L[i], drho[i], divv[i], nearest[i], Lc[i]);
+      if (Hd) Hd[i] = Hd[i] * Lc[i].transpose();
     }
   };
   sweep(nl, blocks, n, p.parallel_min, begin, pair, commit);
   if (Braw) {
 #pragma omp parallel for schedule(static) if (n > p.parallel_min)
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < n; ++i) {
       finish_velocity_gradient(p, Braw[i], L[i], drho[i], divv[i], nearest[i], Lc[i]);
-  }
-}
-
-template <class K>
-void displacement_gradient(const PairInputs& in, const NeighborList& nl, const PairParams& p,
-                           std::size_t n, const Mat2* Lc, Mat2* H) {
-  const double rs2 = p.support * p.support;
-  const KernelAt<K> ker(p.h);
-#pragma omp parallel for schedule(static) if (n > p.parallel_min)
-  for (std::size_t i = 0; i < n; ++i) {
-    Mat2 S = Mat2::Zero();
-    if (in.kind[i] == Kind::Real) {
-      const Vec2 ui = in.x[i] - in.x0[i];
-      for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-        const std::size_t j = nl.j[k];
-        if (in.kind[j] != Kind::Real) continue;
-        const Vec2 xij = in.x[i] - in.x[j];
-        const double r2 = xij.squaredNorm();
-        if (r2 >= rs2 || r2 == 0.0) continue;
-        const double r = std::sqrt(r2);
-        const Vec2 g = (ker.dWdr(r) / r) * xij;
-        S.noalias() += (in.V[j] * (Vec2(in.x[j] - in.x0[j]) - ui)) * g.transpose();
-      }
+      if (Hd) Hd[i] = Hd[i] * Lc[i].transpose();
     }
-    H[i] = S * Lc[i].transpose();
   }
 }
 
@@ -325,8 +313,6 @@ void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairPar
 }
 
 #define SPHROCK_INSTANTIATE(K)                                                                  \
-  template void displacement_gradient<K>(const PairInputs&, const NeighborList&,                \
-                                         const PairParams&, std::size_t, const Mat2*, Mat2*);   \
   template void velocity_gradient<K>(const PairInputs&, const NeighborList&, const PairParams&, \
                                      std::size_t, Mat2*, double*, double*, double*, Mat2*,      \
                                      PairKernel*, const PairBlocks*, Mat2*);                    \

@@ -16,6 +16,8 @@
 // Pass A (real particles): continuity, velocity gradient, |div v|, nearest real neighbour
 //   drho_i/dt = sum_j m_j v_ij . gradW~_ij,   gradW~_ij = Lc_i grad_i W_ij
 //   L_i = (grad v)_i = sum_j V_j (v_j - v_i) (x) gradW~_ij        (L_ab = dv_a/dx_b)
+//   and, when PairInputs::H is given (the hourglass stiffness), over real pairs only,
+//   H_i = (grad u)_i = sum_j V_j (u_j - u_i) (x) gradW~_ij,   u = x - x0
 // Pass B (real and virtual particles): momentum and energy,
 //   dv_i/dt = sum_j m_j [ w_ij (sigma_i Lc_i + sigma_j Lc_j) / (rho_i rho_j)
 //                         - (Pi_ij + Pi~_ij) I + w_ij f_ij^n (R_i + R_j) ] . grad_i W_ij
@@ -37,8 +39,8 @@
 // non-affine (hourglass) viscosity of artificial.hpp, only between real particles and only when
 // Numerics::hourglass > 0 (off by default: not in the seed's method); it reads pass A's L.
 // With Numerics::hourglass_stiffness > 0 the pair term also holds the non-affine stiffness of
-// artificial.hpp (divided by rho_i rho_j), which reads the displacement gradients H of
-// displacement_gradient below; its work enters de like the viscosity's. Both hourglass terms
+// artificial.hpp (divided by rho_i rho_j), which reads pass A's displacement gradients H; its
+// work enters de like the viscosity's. Both hourglass terms
 // are weighted by w_ij (damage) and act between real particles only; H leaves the platens'
 // mirror particles out, so next to a platen it is not exact for affine displacement (the
 // hourglass stiffness is meant for bodies without platens, such as the oscillating plate).
@@ -92,7 +94,8 @@ struct PairKernel {
 };
 
 // Pass A for i < n (with the correction matrices Lc_i when on, the identity when off); real-real
-// pairs only enter `nearest` (distance to the nearest real neighbour). When pk is given (one per
+// pairs only enter `nearest` (distance to the nearest real neighbour) and H (in.H, when given:
+// written for i < n, the gradients of u = x - in.x0). When pk is given (one per
 // list entry, nl.pairs()), it receives the PairKernel of every entry pass A evaluates (in the
 // symmetric form the entries of i with j > i or j >= blocks.end(); pass B reads the same ones).
 // The symmetric form needs blocks and scratch (n matrices, overwritten); without both, gather.
@@ -101,13 +104,6 @@ void velocity_gradient(const PairInputs& in, const NeighborList& nl, const PairP
                        std::size_t n, Mat2* L, double* drho, double* divv, double* nearest,
                        Mat2* Lc, PairKernel* pk = nullptr, const PairBlocks* blocks = nullptr,
                        Mat2* scratch = nullptr);
-
-// For the hourglass stiffness (PairParams::hg_stiffness > 0): the displacement gradients
-// H_i = sum_j V_j (u_j - u_i) (x) Lc_i grad_i W_ij, u = x - x0, over real pairs, for i < n
-// (gather form; Lc from pass A of the same evaluation).
-template <class K>
-void displacement_gradient(const PairInputs& in, const NeighborList& nl, const PairParams& p,
-                           std::size_t n, const Mat2* Lc, Mat2* H);
 
 // Pass B for i < n (all particles whose force is wanted: real ones and the platens' virtual ones).
 // pk: pass A's PairKernel per entry at the same positions, valid for i < n_pk (the kernel and

@@ -73,10 +73,6 @@ void Simulation::Impl::rates(double tt) {
                          Lc.data(), pk.data(), &blocks, Q.data());  // Q: scratch here
   });
   update_lc_max();
-  if (pp.hg_stiffness > 0)
-    with_kernel_2d(kk, [&](auto k) {
-      displacement_gradient<decltype(k)>(in, nl, pp, n_real, Lc.data(), Hu.data());
-    });
   platens.for_each_mirror([&](std::size_t g, Index src) {
     divv[n_real + g] = divv[src];
     const Mat2& M = Lc[src];  // the mirror image of the source's correction matrix
