@@ -17,10 +17,10 @@
 //        distance 0.91 dx, energy drift 2.7e-7; quintic 0.2584 s (+0.76 %), 0.918 dx, decay
 //        0.00093 per period, drift 1.7e-7.
 // What the value depends on: gamma. At V_f = 0.05 (cubic, 2.1 periods: --kernel cubic
-//        --periods 2.1 --hourglass-stiffness G) gamma = 2 / 5 / 10 / 20 give 0.2671 / 0.2635 /
-//        0.2582 / 0.2492 s (+4.1 / +2.7 / +0.7 / -2.8 %; smallest pair distance 0.89 / 0.91 /
-//        0.91 / 0.90 dx): the 5 % target holds over a factor of 10 in gamma, not at one tuned
-//        value; gamma = 40 clumps (t = 0.048 s: the time step does not count the hourglass
+//        --periods 2.1 --hourglass-stiffness G) gamma = 2 / 5 / 20 give 0.2671 / 0.2635 / 0.2492 s
+//        (+4.1 / +2.7 / -2.8 %; smallest pair distance 0.89 / 0.91 / 0.90 dx; gamma = 10, the
+//        full run: 0.2582 s, +0.7 %): the 5 % target holds over a factor of 10 in gamma, not at one
+//        tuned value; gamma = 40 clumps (t = 0.048 s: the time step does not count the hourglass
 //        spring's stiffness). At small amplitude (verify_convergence --plate-linear-study,
 //        V_f = 0.002, H/dx = 10) gamma = 0 / 2 / 10 / 20 give +5.7 / +4.4 / +0.9 / -2.8 %: the
 //        stiffness also acts on the free-surface rows, where the corrected gradients are only
