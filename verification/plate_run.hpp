@@ -47,14 +47,22 @@ inline void run_case(Results& res, KernelKind kernel, double dx, double periods,
   std::vector<double> ts, uy;
   double dmin = 1e300, E0 = 0.0;
   const double t_end = periods * kT_thin;
-  while (sim.report().time < t_end) {
-    sim.step();
-    const StepReport& r = sim.report();
-    if (r.step == 1) E0 = r.kinetic_energy + r.internal_energy;
-    dmin = std::min(dmin, r.min_pair_distance);
-    const double u = tip_deflection(sim, pb.tip);
-    ts.push_back(r.time);
-    uy.push_back(u);
+  try {
+    while (sim.report().time < t_end) {
+      sim.step();
+      const StepReport& r = sim.report();
+      if (r.step == 1) E0 = r.kinetic_energy + r.internal_energy;
+      dmin = std::min(dmin, r.min_pair_distance);
+      const double u = tip_deflection(sim, pb.tip);
+      ts.push_back(r.time);
+      uy.push_back(u);
+    }
+  } catch (const NumericalFailure& e) {
+    // An unstable run (particles clumping, non-finite state): a failing record with the
+    // solver's message (where and when), and the program goes on with its other runs.
+    res.at_least(tag + "/run_completed", 0.0, 1.0, "-").note = e.what();
+    std::printf("%s: %s\n", tag.c_str(), e.what());
+    return;
   }
   const StepReport& r = sim.report();
   const std::vector<double> z = zero_crossings(ts, uy);
