@@ -64,7 +64,8 @@ void Simulation::Impl::validate_and_init() {
   pp.heat = nu.artificial_heat;
   pp.g1 = nu.heat_g1;
   pp.g2 = nu.heat_g2;
-  pp.art_stress = nu.artificial_stress;
+  // eps = 0 adds nothing: its R and f^n are not evaluated (the hourglass-controlled plate).
+  pp.art_stress = nu.artificial_stress && nu.artificial_stress_eps > 0;
   pp.art_n = nu.artificial_stress_n;
   pp.w_dx = with_kernel_2d(nu.kernel, [&](auto k) { return decltype(k)::W(setup.dx, h); });
   pp.correction = nu.kernel_correction;

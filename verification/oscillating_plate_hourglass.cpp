@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
   const double quick_bound = 0.276;
   for (KernelKind k : {KernelKind::Quintic, KernelKind::Cubic})
     if (only.empty() || only == kernel_name(k))
-      run_case(res, k, dx, periods, quick, st, "", quick_bound);
+      run_case(res, k, dx, periods, quick, st, quick_bound);
   res.info("pysph_1.0b1_period", kT_pysph, "s").note =
       "PySPH oscillating_plate.py on its own set-up, REFERENCES.md section 4 (measured again by "
       "make bench: reports/bench_pysph.py)";

@@ -2,7 +2,7 @@
 // verify_oscillating_plate_hourglass (the hourglass control): one plate of plate_problem.hpp run
 // for a number of periods, its period (twice the mean spacing of the zero crossings of the tip's
 // mean vertical displacement), smallest pair distance, amplitude decay per period and energy
-// drift written as result records under the kernel's name (plus a variant suffix).
+// drift written as result records under the kernel's name.
 #pragma once
 
 #include <algorithm>
@@ -33,8 +33,8 @@ struct Study {
 // quick_bound: the quick run's guard on twice the first zero crossing (what that resolution
 // reached, plus 5 %).
 inline void run_case(Results& res, KernelKind kernel, double dx, double periods, bool quick,
-                     const Study& st, const std::string& variant = "", double quick_bound = 0.345) {
-  const std::string tag = kernel_name(kernel) + variant;
+                     const Study& st, double quick_bound = 0.345) {
+  const std::string tag = kernel_name(kernel);
   PlateProblem pb = oscillating_plate(dx, kernel, st.correction, st.vf);
   if (st.h_over_dx > 0) pb.setup.numerics.h_over_dx = st.h_over_dx;
   if (st.eps >= 0) pb.setup.numerics.artificial_stress_eps = st.eps;
