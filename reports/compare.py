@@ -1,9 +1,11 @@
-"""`make compare`, its elastic part: every stored specimen solved by FEM (P2 plane strain in
-DOLFINx, reports/fem_elastic.py) on a Gmsh mesh of the polygon sphrock cut, refined three
-times, and the examples' SPH stress fields before damage against the finest FEM field.
+"""`make compare`: every stored specimen solved by FEM (P2 plane strain in DOLFINx,
+reports/fem_elastic.py) on a Gmsh mesh of the polygon sphrock cut, refined three times, the
+examples' SPH stress fields before damage against the finest FEM field, and the fracture of
+example 1, example 4 and the angle series by sphrock and by peridynamics (LAMMPS PERI).
 
     /usr/bin/python3 -m reports.compare --build build [--only example4_circular_hole,...]
-        [--sph-spacings 2,1.5,1] [--no-sph] [--quick] [--out reports/compare]
+        [--sph-spacings 2,1.5,1] [--no-sph] [--no-fracture] [--no-elastic] [--reuse]
+        [--out reports/compare]
 
 For each case of cases/example*.toml (the five examples), cases/strength/*.toml and
 cases/sweeps/*.toml: `sphrock particles` writes outline.json (io/outline_json.hpp), FEM solves
@@ -32,9 +34,13 @@ field at the finest spacing). Judged: the FEM's apparent modulus settled (last t
 0.1 %), and every SPH L2 error falling with the spacing (a positive order). Exit 0 when every
 solve and run finished, 1 otherwise, 2 when DOLFINx or Gmsh is missing.
 
-Not built yet (issue 17): the fracture comparisons (phase-field in DOLFINx, peridynamics in
-LAMMPS PERI), the crack-path overlays and their Hausdorff distances, and the finite plate with a
-hole of verify_kirsch_finite_plate, which is not a case file. The report says so.
+Fracture (unless --no-fracture): reports/compare_fracture.py runs example 1, example 4 and the
+single-flaw angle series under both damage rules and by peridynamics (LAMMPS PERI), and the
+report gets the fracture table, the Hausdorff distances between the methods' crack paths and
+an overlay per specimen. --no-elastic skips the part above.
+
+Not built yet (issue 17): phase-field fracture in DOLFINx, and the finite plate with a hole of
+verify_kirsch_finite_plate, which is not a case file. The report says so.
 """
 import argparse
 import glob
@@ -46,7 +52,7 @@ import time
 
 import numpy as np
 
-from reports import analysis, fem_elastic, runio
+from reports import analysis, compare_fracture, fem_elastic, runio
 from reports.document import Document
 
 DISC_RADIUS = 2e-3  # [m] the tip measure's disc (>= 2 x the coarsest SPH spacing of the examples)
@@ -206,10 +212,47 @@ def fmt(v, digits=4):
     return "-" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{digits}g}"
 
 
-def report(a, results, problems, wall):
+def mpa(v):
+    return "-" if v is None else f"{v / 1e6:.3g}"
+
+
+def fracture_sections(doc, fracture):
+    """The fracture table, the Hausdorff distances and the overlays (reports.compare_fracture)."""
+    doc.h("Fracture: sphrock's two damage rules and peridynamics (LAMMPS PERI)")
+    doc.p("The same lattice, material and platen speed; 2e-8 m per platen per step (four times "
+          "Ren et al.'s rate). Stresses are the mean platen stress (force / W). First crack: "
+          "sphrock, the last series row before a failed particle; peridynamics, the first record "
+          "with a particle that lost 35 % of its bonds. Peridynamics is bond-based "
+          "(pair peri/pmb, nu = 1/4, horizon 3 dx, critical stretch from G_f; docs/compare.md).")
+    rows = []
+    for name, r in fracture.items():
+        for m, v in r["methods"].items():
+            sites = "; ".join(f"({x * 1e3:.1f}, {y * 1e3:.1f})"
+                              for x, y in v.get("first_crack_sites", [])[:4])
+            rows.append([name, m, str(v["particles"]), mpa(v.get("first_crack_stress")),
+                         mpa(v["peak_stress"]), fmt(v.get("over_intact"), 3),
+                         fmt(v["peak_displacement"] * 1e3, 3), sites or "-",
+                         str(v.get("cracks", "-")), fmt(v.get("wall_s"), 3) +
+                         (" (reused)" if v.get("reused") else "")])
+    doc.table(["specimen", "method", "particles", "first crack [MPa]", "peak [MPa]",
+               "peak / intact", "at shortening [mm]", "first cracks at [mm]", "cracks",
+               "wall [s]"], rows)
+    doc.h("Crack paths: Hausdorff distance over W between the methods")
+    rows = []
+    for name, r in fracture.items():
+        for pair, h in r.get("hausdorff", {}).items():
+            rows.append([name, pair, fmt(h.get("normalised"), 3),
+                         f"{h.get('paths_a', '-')} / {h.get('paths_b', '-')}"])
+    doc.table(["specimen", "methods", "Hausdorff / W", "paths"], rows)
+    for name, r in fracture.items():
+        if r.get("figure"):
+            doc.figure(r["figure"], f"{name}: crack paths by method (stars: first cracks).")
+
+
+def report(a, results, problems, wall, fracture=None):
     doc = Document("sphrock: the same specimens by FEM, side by side (make compare)")
-    doc.p("Elastic fields only so far; the fracture comparisons are not built (see the last "
-          "section). Commands: `make compare` or `/usr/bin/python3 -m reports.compare --build "
+    doc.p("Elastic fields by FEM, and fracture by sphrock's two damage rules and by "
+          "peridynamics; phase-field fracture is not built (see the last section). Commands: `make compare` or `/usr/bin/python3 -m reports.compare --build "
           f"{a.build}`. Wall time of this report: {wall:.0f} s.")
     doc.h("FEM convergence, every stored specimen")
     doc.p("P2 plane strain, four meshes (h0 = W/8, about h0/8 along the flaws, halved at each "
@@ -259,13 +302,12 @@ def report(a, results, problems, wall):
         if r.get("figure"):
             doc.figure(r["figure"], f"{name}: the SPH stress error at the finest spacing, over "
                                     "sigma_n (FEM scaled to the frame's shortening).")
+    if fracture:
+        fracture_sections(doc, fracture)
     doc.h("Not built yet")
     doc.bullets([
-        "Phase-field fracture (DOLFINx) and peridynamics (LAMMPS PERI) on example 1, example 4 "
-        "and the single-flaw angle series; their first-cracking loads, crack paths, peaks, costs.",
-        "Crack-path overlays and Hausdorff distances between methods; the fracture table.",
-        "The finite plate with a hole of verify_kirsch_finite_plate (not a case file).",
-        "Judged SPH-against-FEM records in make verify."])
+        "Phase-field fracture (DOLFINx): no phase-field column in the fracture table.",
+        "The finite plate with a hole of verify_kirsch_finite_plate (not a case file)."])
     if problems:
         doc.h("Problems")
         doc.bullets(problems)
@@ -288,6 +330,11 @@ def parse_args(argv):
     ap.add_argument("--levels", type=int, default=FEM_LEVELS)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--set", action="append", default=[], help="override for every SPH run")
+    ap.add_argument("--no-fracture", action="store_true",
+                    help="skip the fracture comparison (reports.compare_fracture)")
+    ap.add_argument("--no-elastic", action="store_true", help="skip the FEM and elastic SPH part")
+    ap.add_argument("--reuse", action="store_true",
+                    help="keep fracture runs that finished before (summary.json status ok)")
     return ap.parse_args(argv)
 
 
@@ -302,7 +349,7 @@ def main(argv=None):
     factors = [float(v) for v in a.sph_spacings.split(",") if v.strip()]
     os.makedirs(a.out, exist_ok=True)
     results, problems = {}, []
-    for name, case in cases.items():
+    for name, case in ({} if a.no_elastic else cases).items():
         r = results.setdefault(name, {"case": case})
         try:
             outline, config = particles(a.build, case, os.path.join(a.runs, name, "particles"))
@@ -345,11 +392,17 @@ def main(argv=None):
                 s = np.log([q["spacing"] for q in runs])
                 e = np.log([q["l2_relative"] for q in runs])
                 r["sph_order"][variant] = float(np.polyfit(s, e, 1)[0])
+    fracture = None
+    if not a.no_fracture:
+        only = [n for n in cases if n in compare_fracture.FRACTURE_CASES]
+        fracture, fp = compare_fracture.study(a.build, a.out, a.runs, only, threads=a.threads,
+                                              reuse=a.reuse)
+        problems += fp
     wall = time.monotonic() - t0
-    report(a, results, problems, wall).write(a.out)
+    report(a, results, problems, wall, fracture).write(a.out)
     with open(os.path.join(a.out, "compare.json"), "w") as f:
-        json.dump({"results": results, "problems": problems, "wall_s": wall}, f, indent=1,
-                  default=str)
+        json.dump({"results": results, "fracture": fracture, "problems": problems,
+                   "wall_s": wall}, f, indent=1, default=str)
     print(f"wrote {a.out}/report.md, index.html, compare.json in {wall:.0f} s; "
           f"{len(problems)} problem(s)")
     for p in problems:

@@ -6,7 +6,13 @@ and the intact specimen in SPH at four times its spacing. Checks that could fail
 - example 4's is below 1 (the hole softens it) and its four Kirsch points are on the right side:
   the roof and floor in tension (disc-averaged s1 > 0), the side walls' s1 near zero beside them;
 - outline.json's rings hold the specimen's area (W H minus the hole, within the chord error);
-- the SPH run's stress is within 10 % (relative L2) of the uniform FEM field.
+- the SPH run's stress is within 10 % (relative L2) of the uniform FEM field;
+- peridynamics (reports.peri_fracture, LAMMPS PERI) on example 4 at 2 mm (about 1,200
+  particles): an apparent modulus between 0.75 and 1 of the plane-strain one, the first
+  cracks at the hole (within a horizon of its roof or floor), a peak at or above the first
+  crack, at least one crack polyline; and the fracture pipeline (reports.compare_fracture) on
+  the intact specimen at 5 mm: three methods in the table, a Hausdorff distance for each pair.
+  Without LAMMPS the peridynamic part says it is skipped.
 Exit 77 (ctest: skipped) when DOLFINx or Gmsh is missing, saying so.
 
     /usr/bin/python3 -m reports.selftest_compare --build build      (from the repository root)
@@ -22,7 +28,7 @@ import tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 
-from reports import fem_elastic  # noqa: E402
+from reports import compare_fracture, fem_elastic, peri_fracture, strength  # noqa: E402
 from reports.selftest_checks import Checks  # noqa: E402
 
 
@@ -45,7 +51,8 @@ def main(argv=None):
         r = subprocess.run([sys.executable, "-m", "reports.compare", "--build",
                             os.path.abspath(a.build), "--runs", runs, "--out", out,
                             "--only", "intact,example4_circular_hole", "--levels", "3",
-                            "--sph-cases", "intact", "--sph-spacings", "4", "--threads", "1"],
+                            "--sph-cases", "intact", "--sph-spacings", "4", "--threads", "1",
+                            "--no-fracture"],
                            cwd=ROOT, capture_output=True, text=True)
         check(r.returncode == 0, f"reports.compare exit status 0 (got {r.returncode}: "
                                  f"{(r.stdout + r.stderr)[-800:]})")
@@ -79,7 +86,51 @@ def main(argv=None):
               f"intact SPH at 4 x spacing: L2 relative error below 0.10 "
               f"({[x['l2_relative'] for x in sph]})")
         check(os.path.exists(os.path.join(out, "index.html")), "index.html written")
+        have_peri, why = peri_fracture.available()
+        if not have_peri:
+            print(f"skipped: the peridynamic part: {why}")
+        else:
+            peri_checks(check, os.path.abspath(a.build), t)
     return check.finish()
+
+
+def peri_checks(check, build, t):
+    pd = os.path.join(t, "peri_ex4")
+    r = subprocess.run([sys.executable, "-m", "reports.peri_fracture",
+                        "cases/example4_circular_hole.toml", "--build", build, "--out", pd,
+                        "--spacing", "0.002", "--max-displacement", "2e-4"],
+                       cwd=ROOT, capture_output=True, text=True)
+    check(r.returncode == 0, f"peri_fracture exit status 0 (got {r.returncode}: "
+                             f"{(r.stdout + r.stderr)[-600:]})")
+    if r.returncode != 0:
+        return
+    with open(os.path.join(pd, "summary.json")) as f:
+        s = json.load(f)
+    check(0.75 < s["apparent_modulus"] < 1.0,
+          f"peridynamics: apparent modulus {s['apparent_modulus']:.4g} within (0.75, 1)")
+    centre, radius = (0.025, 0.05), 0.005
+    sites = s["first_crack_sites"]
+    roof_floor = [(centre[0], centre[1] + radius), (centre[0], centre[1] - radius)]
+    near = [min(math.hypot(x - px, y - py) for px, py in roof_floor) < s["horizon"]
+            for x, y in sites]
+    check(bool(sites) and all(near), f"peridynamics: first cracks at the hole's roof or floor "
+                                     f"({sites})")
+    check(s["peak_stress"] >= s["first_crack_stress"] > 0,
+          f"peridynamics: peak {s['peak_stress']:.4g} >= first crack "
+          f"{s['first_crack_stress']:.4g} > 0 Pa")
+    check(s["cracks"] >= 1, f"peridynamics: {s['cracks']} crack polyline(s)")
+    out = os.path.join(t, "fracture")
+    res, problems = compare_fracture.study(build, out, os.path.join(t, "fracture_runs"),
+                                           ["intact"], threads=1,
+                                           quick_sets=strength.QUICK_SETS,
+                                           peri_spacing_factor=1.0, log=lambda *_: None)
+    check(not problems, f"compare_fracture on the intact specimen: no problems ({problems})")
+    methods = res.get("intact", {}).get("methods", {})
+    check(set(methods) == {"stress_free", "crack_band", "peridynamics"},
+          f"three methods in the fracture table ({sorted(methods)})")
+    check(len(res.get("intact", {}).get("hausdorff", {})) == 3,
+          f"a Hausdorff record for each pair (None where one has no crack: "
+          f"{res.get('intact', {}).get('hausdorff')})")
 
 
 if __name__ == "__main__":

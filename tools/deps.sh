@@ -3,8 +3,8 @@
 #   bash tools/deps.sh [GROUP ...]      groups: base (the default), workflow, compare, pysph
 #   base      the build, the tests and the reports (make build, make test, make verify)
 #   workflow  Snakemake 7 for workflow/Snakefile (make sweep; its ctest test `workflow`)
-#   compare   DOLFINx 0.5 and Gmsh for make compare (reports/compare.py, fem_elastic.py;
-#             its ctest test `reports_compare_selftest`)
+#   compare   DOLFINx 0.5, Gmsh and LAMMPS (PERI) for make compare (reports/compare.py,
+#             fem_elastic.py, peri_fracture.py; its ctest test `reports_compare_selftest`)
 #   pysph     PySPH 1.0b1 for reports/bench_pysph.py only (`--pysph` is the same group)
 # Idempotent: `dpkg-query` decides what is missing; `apt-get update` runs at most once, and only then.
 # Without root: a missing base package prints the exact apt-get line and exits 1; a missing
@@ -16,7 +16,7 @@ declare -A GROUP=(
           libgtest-dev libgmock-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev libnanoflann-dev zlib1g-dev
           python3 python3-meshio python3-matplotlib python3-numpy"
   [workflow]="snakemake"
-  [compare]="python3-dolfinx python3-gmsh python3-mpi4py python3-petsc4py"
+  [compare]="python3-dolfinx python3-gmsh python3-mpi4py python3-petsc4py lammps"
   [pysph]="python3-pysph"
 )
 groups=("$@")

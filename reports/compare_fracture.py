@@ -1,0 +1,227 @@
+"""`make compare`, its fracture part: the same specimens cracked by sphrock (both damage rules)
+and by bond-based peridynamics in LAMMPS PERI (reports/peri_fracture.py), side by side.
+
+    /usr/bin/python3 -m reports.compare_fracture --build build [--only intact,slot_45]
+        [--rules stress_free,crack_band] [--reuse] [--out reports/compare] [--runs runs/compare]
+
+Specimens (FRACTURE_CASES): example 1, example 4, and the single-flaw angle series of
+cases/strength (intact, one 16 x 1.2 mm slot at 0, 30, 45, 60, 90 deg), each at its case's
+spacing. Every run uses 2e-8 m per platen per step (RATE_SETS: four times Ren et al.'s rate, as
+docs/validation.md's strength table) and runs to 0.5 mm of shortening or until the force has
+fallen below half its peak after the first failure, as the angle series' cases do. The
+peridynamic run moves its platens at the speed of the sphrock run of the same specimen
+(displacement per step / its dt), to the same shortening.
+
+Per specimen and method: the particles, the mean platen stress at the first crack (sphrock:
+the last series row before a failed particle; peridynamics: the first record with a broken
+particle) and at the peak, the peak over the intact specimen's of the same method, where the
+first cracks sit, the crack polylines (crack_extract, in the frame sphrock's reports choose:
+reports/analysis.crack_frame) and the wall time. Between every pair of methods: the Hausdorff
+distance of the crack sets over W (crack_extract hausdorff). A figure per specimen overlays the
+paths. Writes OUT/fracture.json and OUT/fracture_<case>.png; reports.compare puts the tables in
+its report. --reuse keeps a run whose summary.json says it finished (status ok).
+
+Not built (issue 17): phase-field fracture in DOLFINx.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+from reports import analysis, peri_fracture, runio
+
+FRACTURE_CASES = {
+    "example1_inclined_crack": "cases/example1_inclined_crack.toml",
+    "example4_circular_hole": "cases/example4_circular_hole.toml",
+    **{n: f"cases/strength/{n}.toml"
+       for n in ("intact", "slot_0", "slot_30", "slot_45", "slot_60", "slot_90")}}
+RULES = ("stress_free", "crack_band")
+RATE_SETS = ["loading.displacement_per_step=2e-8", "loading.target_displacement=5e-4",
+             "loading.stop_below_peak_fraction=0.5"]
+METHOD_COLOURS = {"stress_free": "tab:blue", "crack_band": "tab:green", "peridynamics": "tab:red"}
+
+
+def sph_fracture(build, case, rundir, rule, threads, reuse, sets=()):
+    """One sphrock fracture run and its measures."""
+    done = os.path.join(rundir, "summary.json")
+    ran = None
+    if not (reuse and os.path.exists(done) and runio.read_summary(rundir).get("status") == "ok"):
+        ran = analysis.run_case(build, case, rundir,
+                                RATE_SETS + list(sets) + [f"material.damage_rule={rule}"],
+                                threads, timeout=4 * 3600)
+        if ran["rc"] != 0:
+            raise RuntimeError(f"sphrock run exited {ran['rc']}: {ran['stderr'][-400:]}")
+    s = runio.read_summary(rundir)
+    cfg = runio.read_config(rundir)
+    series = runio.read_series(rundir)
+    width, height = runio.specimen_size(cfg)
+    stress = 0.5 * (series["force_top"] + series["force_bottom"]) / width
+    intact = series["damaged"] == 0
+    frames = runio.read_pvd(rundir)
+    final = runio.read_frame(frames[-1][1])
+    crack_d, crack_f, crack_frac = analysis.crack_frame(frames, final)
+    dx = runio.spacing(cfg)
+    cracks = runio.extract_cracks(build, crack_f, dx, rundir)
+    onset = runio.failed(final)
+    fd = final.get("failure_displacement", np.full(len(final["x0"]), np.nan))
+    first_sites = []
+    if onset.any() and np.isfinite(fd[onset]).any():
+        first = onset & (fd <= np.nanmin(fd[onset]) * (1 + 1e-9))
+        first_sites = peri_fracture.clusters(final["x0"][first], 2 * dx)
+    return {
+        "method": rule, "particles": int(s["particles"]), "spacing": dx,
+        "peak_stress": s["peak_force"] / width, "peak_displacement": s["peak_force_displacement"],
+        "first_crack_stress": float(stress[intact][-1]) if intact.any() and not intact.all()
+        else None,
+        "first_crack_displacement": s.get("first_damage_displacement"),
+        "first_crack_sites": first_sites, "cracks": len(cracks.get("cracks", [])),
+        "cracks_json": os.path.join(rundir, "cracks.json"), "crack_displacement": crack_d,
+        "crack_failed_fraction": crack_frac, "status": s.get("status"),
+        "message": s.get("message", ""), "dt": s["dt"],
+        "displacement_per_step": float(cfg["loading"]["displacement_per_step"]),
+        "target": float(cfg["loading"]["target_displacement"]),
+        "wall_s": s.get("wall_seconds") if ran is None else ran["wall_s"],
+        "reused": ran is None, "width": width, "height": height}
+
+
+def peri_run(build, case, rundir, platen_speed, max_displacement, reuse, spacing=None, ranks=1):
+    done = os.path.join(rundir, "summary.json")
+    reused = reuse and os.path.exists(done)
+    if not reused:
+        args = [case, "--build", build, "--out", rundir, "--platen-speed", repr(platen_speed),
+                "--np", str(ranks), "--max-displacement", repr(max_displacement)]
+        if spacing:
+            args += ["--spacing", repr(spacing)]
+        r = subprocess.run([sys.executable, "-m", "reports.peri_fracture"] + args,
+                           capture_output=True, text=True)
+        if r.returncode != 0:
+            raise RuntimeError(f"peri_fracture exited {r.returncode}: "
+                               f"{(r.stderr or r.stdout)[-400:]}")
+    with open(done) as f:
+        s = json.load(f)
+    s["method"] = "peridynamics"
+    s["reused"] = reused
+    return s
+
+
+def overlay_figure(out, name, methods):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, len(methods), figsize=(2.6 * len(methods), 5.2), sharey=True)
+    axes = np.atleast_1d(axes)
+    for ax, (m, r) in zip(axes, methods.items()):
+        with open(r["cracks_json"]) as f:
+            c = json.load(f)
+        for crack in c.get("cracks", []):
+            for path in crack["paths"]:
+                p = np.asarray(path)
+                ax.plot(p[:, 0] * 1e3, p[:, 1] * 1e3, "-", lw=1, color=METHOD_COLOURS.get(m, "k"))
+        for sx, sy in r.get("first_crack_sites", []):
+            ax.plot(sx * 1e3, sy * 1e3, "k*", ms=8)
+        ax.set_title(f"{m}\n(at {r['crack_displacement'] * 1e3:.3g} mm)", fontsize=8)
+        ax.set_aspect("equal")
+        ax.set_xlim(0, r.get("width", 0.05) * 1e3)
+        ax.set_ylim(0, r.get("height", 0.1) * 1e3)
+        ax.set_xlabel("x [mm]")
+    axes[0].set_ylabel("y [mm]")
+    path = f"fracture_{name}.png"
+    fig.savefig(os.path.join(out, path), dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return path
+
+
+def study(build, out, runs, only=(), rules=RULES, threads=2, reuse=False, quick_sets=(),
+          peri_spacing_factor=None, log=print):
+    """Every specimen by every method: ({case: {"methods": {...}, "hausdorff": {...}}},
+    problems)."""
+    cases = {n: c for n, c in FRACTURE_CASES.items() if not only or n in only}
+    os.makedirs(out, exist_ok=True)
+    have_peri, why = peri_fracture.available()
+    results, problems = {}, []
+    if not have_peri:
+        problems.append(f"peridynamics skipped: {why}")
+    for name, case in cases.items():
+        r = results.setdefault(name, {"case": case, "methods": {}})
+        for rule in rules:
+            try:
+                m = sph_fracture(build, case, os.path.join(runs, name, f"fracture_{rule}"), rule,
+                                 threads, reuse, quick_sets)
+            except Exception as e:  # noqa: BLE001  -- reported, the study goes on
+                problems.append(f"{name} {rule}: {type(e).__name__}: {e}")
+                continue
+            r["methods"][rule] = m
+            log(f"{name} {rule}: peak {m['peak_stress'] / 1e6:.3g} MPa, {m['wall_s']:.0f} s")
+        if have_peri:
+            sph = next(iter(r["methods"].values()), None)
+            speed = (sph["displacement_per_step"] / sph["dt"]) if sph else 0.044
+            spacing = None
+            if peri_spacing_factor and sph:
+                spacing = sph["spacing"] * peri_spacing_factor
+            try:
+                m = peri_run(build, case, os.path.join(runs, name, "fracture_peridynamics"),
+                             speed, sph["target"] if sph else 5e-4, reuse, spacing)
+                m["width"], m["height"] = (sph["width"], sph["height"]) if sph else (0.05, 0.1)
+                r["methods"]["peridynamics"] = m
+                log(f"{name} peridynamics: peak {m['peak_stress'] / 1e6:.3g} MPa, "
+                    f"{m['wall_s']:.0f} s")
+            except Exception as e:  # noqa: BLE001
+                problems.append(f"{name} peridynamics: {type(e).__name__}: {e}")
+        names = list(r["methods"])
+        r["hausdorff"] = {}
+        for i, a in enumerate(names):
+            for b in names[i + 1:]:
+                ma, mb = r["methods"][a], r["methods"][b]
+                try:
+                    h = runio.hausdorff(build, ma["cracks_json"], mb["cracks_json"],
+                                        ma.get("width", 0.05))
+                    r["hausdorff"][f"{a} / {b}"] = h
+                except Exception as e:  # noqa: BLE001
+                    problems.append(f"{name} Hausdorff {a}/{b}: {e}")
+        if r["methods"]:
+            r["figure"] = overlay_figure(out, name, r["methods"])
+    for method in set(m for r in results.values() for m in r["methods"]):
+        base = results.get("intact", {}).get("methods", {}).get(method)
+        for r in results.values():
+            m = r["methods"].get(method)
+            if m and base:
+                m["over_intact"] = m["peak_stress"] / base["peak_stress"]
+    return results, problems
+
+
+def parse_args(argv):
+    ap = argparse.ArgumentParser(prog="python3 -m reports.compare_fracture",
+                                 description=__doc__.split("\n")[0])
+    ap.add_argument("--build", default="build")
+    ap.add_argument("--out", default="reports/compare")
+    ap.add_argument("--runs", default="runs/compare")
+    ap.add_argument("--only", default="")
+    ap.add_argument("--rules", default=",".join(RULES))
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--reuse", action="store_true")
+    return ap.parse_args(argv)
+
+
+def main(argv=None):
+    a = parse_args(argv)
+    os.makedirs(a.out, exist_ok=True)
+    only = [n.strip() for n in a.only.split(",") if n.strip()]
+    unknown = [n for n in only if n not in FRACTURE_CASES]
+    if unknown:
+        print(f"compare_fracture: no fracture case {', '.join(unknown)} "
+              f"(cases: {', '.join(FRACTURE_CASES)})", file=sys.stderr)
+        return 2
+    results, problems = study(a.build, a.out, a.runs, only,
+                              [r for r in a.rules.split(",") if r], a.threads, a.reuse)
+    with open(os.path.join(a.out, "fracture.json"), "w") as f:
+        json.dump({"results": results, "problems": problems}, f, indent=1, default=str)
+    for p in problems:
+        print("  " + p)
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
