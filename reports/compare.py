@@ -218,23 +218,28 @@ def mpa(v):
 
 def fracture_sections(doc, fracture):
     """The fracture table, the Hausdorff distances and the overlays (reports.compare_fracture)."""
-    doc.h("Fracture: sphrock's two damage rules and peridynamics (LAMMPS PERI)")
+    doc.h("Fracture: sphrock's two damage rules, peridynamics (LAMMPS PERI) and phase field "
+          "(DOLFINx)")
     doc.p("The same lattice, material and platen speed; 2e-8 m per platen per step (four times "
           "Ren et al.'s rate). Stresses are the mean platen stress (force / W). First crack: "
           "sphrock, the last series row before a failed particle; peridynamics, the first record "
           "with a particle that lost 35 % of its bonds. Peridynamics is bond-based "
-          "(pair peri/pmb, nu = 1/4, horizon 3 dx, critical stretch from G_f; docs/compare.md).")
+          "(pair peri/pmb, nu = 1/4, horizon 3 dx, critical stretch from G_f); the phase field is "
+          "AT2 with the spectral split and a history field, l = 27 E G_f / (256 f_t^2), the "
+          "first crack where d first reaches 0.95 (docs/compare.md).")
     rows = []
     for name, r in fracture.items():
         for m, v in r["methods"].items():
             sites = "; ".join(f"({x * 1e3:.1f}, {y * 1e3:.1f})"
                               for x, y in v.get("first_crack_sites", [])[:4])
-            rows.append([name, m, str(v["particles"]), mpa(v.get("first_crack_stress")),
+            size = (f"{v['particles']} particles" if "particles" in v else
+                    f"{v.get('elements', '-')} cells (h {v.get('mesh_size', 0) * 1e3:.2g} mm)")
+            rows.append([name, m, size, mpa(v.get("first_crack_stress")),
                          mpa(v["peak_stress"]), fmt(v.get("over_intact"), 3),
                          fmt(v["peak_displacement"] * 1e3, 3), sites or "-",
                          str(v.get("cracks", "-")), fmt(v.get("wall_s"), 3) +
                          (" (reused)" if v.get("reused") else "")])
-    doc.table(["specimen", "method", "particles", "first crack [MPa]", "peak [MPa]",
+    doc.table(["specimen", "method", "size", "first crack [MPa]", "peak [MPa]",
                "peak / intact", "at shortening [mm]", "first cracks at [mm]", "cracks",
                "wall [s]"], rows)
     doc.h("Crack paths: Hausdorff distance over W between the methods")
@@ -306,7 +311,6 @@ def report(a, results, problems, wall, fracture=None):
         fracture_sections(doc, fracture)
     doc.h("Not built yet")
     doc.bullets([
-        "Phase-field fracture (DOLFINx): no phase-field column in the fracture table.",
         "The finite plate with a hole of verify_kirsch_finite_plate (not a case file)."])
     if problems:
         doc.h("Problems")

@@ -1,5 +1,6 @@
-"""`make compare`, its fracture part: the same specimens cracked by sphrock (both damage rules)
-and by bond-based peridynamics in LAMMPS PERI (reports/peri_fracture.py), side by side.
+"""`make compare`, its fracture part: the same specimens cracked by sphrock (both damage rules),
+by bond-based peridynamics in LAMMPS PERI (reports/peri_fracture.py) and by AT2 phase-field
+fracture in DOLFINx (reports/phase_field.py), side by side.
 
     /usr/bin/python3 -m reports.compare_fracture --build build [--only intact,slot_45]
         [--rules stress_free,crack_band] [--reuse] [--out reports/compare] [--runs runs/compare]
@@ -10,7 +11,8 @@ spacing. Every run uses 2e-8 m per platen per step (RATE_SETS: four times Ren et
 docs/validation.md's strength table) and runs to 0.5 mm of shortening or until the force has
 fallen below half its peak after the first failure, as the angle series' cases do. The
 peridynamic run moves its platens at the speed of the sphrock run of the same specimen
-(displacement per step / its dt), to the same shortening.
+(displacement per step / its dt), to the same shortening; the phase field, quasi-static, takes
+load steps of PF_STEP on a mesh of size PF_H_OVER_L x l.
 
 Per specimen and method: the particles, the mean platen stress at the first crack (sphrock:
 the last series row before a failed particle; peridynamics: the first record with a broken
@@ -20,18 +22,17 @@ reports/analysis.crack_frame) and the wall time. Between every pair of methods: 
 distance of the crack sets over W (crack_extract hausdorff). A figure per specimen overlays the
 paths. Writes OUT/fracture.json and OUT/fracture_<case>.png; reports.compare puts the tables in
 its report. --reuse keeps a run whose summary.json says it finished (status ok).
-
-Not built (issue 17): phase-field fracture in DOLFINx.
 """
 import argparse
 import json
+import math
 import os
 import subprocess
 import sys
 
 import numpy as np
 
-from reports import analysis, peri_fracture, runio
+from reports import analysis, fem_elastic, peri_fracture, runio
 
 FRACTURE_CASES = {
     "example1_inclined_crack": "cases/example1_inclined_crack.toml",
@@ -41,7 +42,10 @@ FRACTURE_CASES = {
 RULES = ("stress_free", "crack_band")
 RATE_SETS = ["loading.displacement_per_step=2e-8", "loading.target_displacement=5e-4",
              "loading.stop_below_peak_fraction=0.5"]
-METHOD_COLOURS = {"stress_free": "tab:blue", "crack_band": "tab:green", "peridynamics": "tab:red"}
+METHOD_COLOURS = {"stress_free": "tab:blue", "crack_band": "tab:green", "peridynamics": "tab:red",
+                  "phase_field": "tab:purple"}
+PF_STEP = 2.5e-6  # [m] the phase-field load step (shortening): about 30 steps to example 1's peak
+PF_H_OVER_L = 1.0  # the phase-field mesh size over l in make compare (docs/compare.md: at 0.5)
 
 
 def sph_fracture(build, case, rundir, rule, threads, reuse, sets=()):
@@ -107,6 +111,24 @@ def peri_run(build, case, rundir, platen_speed, max_displacement, reuse, spacing
     return s
 
 
+def phase_field_run(build, case, rundir, max_displacement, reuse, h_over_l=PF_H_OVER_L):
+    done = os.path.join(rundir, "summary.json")
+    reused = reuse and os.path.exists(done)
+    if not reused:
+        steps = max(4, int(math.ceil(max_displacement / PF_STEP)))
+        args = [case, "--build", build, "--out", rundir, "--steps", str(steps),
+                "--max-displacement", repr(max_displacement), "--h-over-l", repr(h_over_l)]
+        r = subprocess.run([sys.executable, "-m", "reports.phase_field"] + args,
+                           capture_output=True, text=True)
+        if r.returncode != 0:
+            raise RuntimeError(f"phase_field exited {r.returncode}: "
+                               f"{(r.stderr or r.stdout)[-400:]}")
+    with open(done) as f:
+        s = json.load(f)
+    s["method"], s["reused"] = "phase_field", reused
+    return s
+
+
 def overlay_figure(out, name, methods):
     import matplotlib
     matplotlib.use("Agg")
@@ -135,15 +157,18 @@ def overlay_figure(out, name, methods):
 
 
 def study(build, out, runs, only=(), rules=RULES, threads=2, reuse=False, quick_sets=(),
-          peri_spacing_factor=None, log=print):
+          peri_spacing_factor=None, pf_h_over_l=PF_H_OVER_L, log=print):
     """Every specimen by every method: ({case: {"methods": {...}, "hausdorff": {...}}},
     problems)."""
     cases = {n: c for n, c in FRACTURE_CASES.items() if not only or n in only}
     os.makedirs(out, exist_ok=True)
     have_peri, why = peri_fracture.available()
+    have_pf, why_pf = fem_elastic.available()
     results, problems = {}, []
     if not have_peri:
         problems.append(f"peridynamics skipped: {why}")
+    if not have_pf:
+        problems.append(f"phase field skipped: {why_pf}")
     for name, case in cases.items():
         r = results.setdefault(name, {"case": case, "methods": {}})
         for rule in rules:
@@ -155,8 +180,8 @@ def study(build, out, runs, only=(), rules=RULES, threads=2, reuse=False, quick_
                 continue
             r["methods"][rule] = m
             log(f"{name} {rule}: peak {m['peak_stress'] / 1e6:.3g} MPa, {m['wall_s']:.0f} s")
+        sph = next(iter(r["methods"].values()), None)
         if have_peri:
-            sph = next(iter(r["methods"].values()), None)
             speed = (sph["displacement_per_step"] / sph["dt"]) if sph else 0.044
             spacing = None
             if peri_spacing_factor and sph:
@@ -170,6 +195,16 @@ def study(build, out, runs, only=(), rules=RULES, threads=2, reuse=False, quick_
                     f"{m['wall_s']:.0f} s")
             except Exception as e:  # noqa: BLE001
                 problems.append(f"{name} peridynamics: {type(e).__name__}: {e}")
+        if have_pf and sph:
+            try:
+                m = phase_field_run(build, case, os.path.join(runs, name, "fracture_phase_field"),
+                                    sph["target"], reuse, pf_h_over_l)
+                m["width"], m["height"] = sph["width"], sph["height"]
+                r["methods"]["phase_field"] = m
+                log(f"{name} phase field: peak {m['peak_stress'] / 1e6:.3g} MPa, "
+                    f"{m['wall_s']:.0f} s")
+            except Exception as e:  # noqa: BLE001
+                problems.append(f"{name} phase field: {type(e).__name__}: {e}")
         names = list(r["methods"])
         r["hausdorff"] = {}
         for i, a in enumerate(names):

@@ -11,7 +11,8 @@ and the intact specimen in SPH at four times its spacing. Checks that could fail
   particles): an apparent modulus between 0.75 and 1 of the plane-strain one, the first
   cracks at the hole (within a horizon of its roof or floor), a peak at or above the first
   crack, at least one crack polyline; and the fracture pipeline (reports.compare_fracture) on
-  the intact specimen at 5 mm: three methods in the table, a Hausdorff distance for each pair.
+  the intact specimen at 5 mm (phase field: h = 4 l): four methods in the table, a Hausdorff
+  record for each pair.
   Without LAMMPS the peridynamic part says it is skipped.
 Exit 77 (ctest: skipped) when DOLFINx or Gmsh is missing, saying so.
 
@@ -123,12 +124,13 @@ def peri_checks(check, build, t):
     res, problems = compare_fracture.study(build, out, os.path.join(t, "fracture_runs"),
                                            ["intact"], threads=1,
                                            quick_sets=strength.QUICK_SETS,
-                                           peri_spacing_factor=1.0, log=lambda *_: None)
+                                           peri_spacing_factor=1.0, pf_h_over_l=4.0,
+                                           log=lambda *_: None)
     check(not problems, f"compare_fracture on the intact specimen: no problems ({problems})")
     methods = res.get("intact", {}).get("methods", {})
-    check(set(methods) == {"stress_free", "crack_band", "peridynamics"},
-          f"three methods in the fracture table ({sorted(methods)})")
-    check(len(res.get("intact", {}).get("hausdorff", {})) == 3,
+    check(set(methods) == {"stress_free", "crack_band", "peridynamics", "phase_field"},
+          f"four methods in the fracture table ({sorted(methods)})")
+    check(len(res.get("intact", {}).get("hausdorff", {})) == 6,
           f"a Hausdorff record for each pair (None where one has no crack: "
           f"{res.get('intact', {}).get('hausdorff')})")
 
