@@ -6,7 +6,8 @@ status on synthetic records, run by ctest (label validation; no build needed):
 A known miss within its guard exits 0; one worse than its guard, a listed record that passes
 (unexpected pass) and an unlisted failure exit non-zero, each named; the shipped
 verification/known_misses.toml parses and its documented values are known misses of their
-targets; the report opens with its summary and known misses and ends with the full table.
+targets; the report opens with its summary and known misses and ends with the full table; a
+program that skips itself (exit 77) gives an unjudged record, one that crashes a failing one.
 """
 import json
 import math
@@ -16,6 +17,7 @@ import sys
 import tempfile
 
 from reports import known_misses as km
+from reports.selftest_checks import Checks
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PY = sys.executable
@@ -40,16 +42,6 @@ def record(check, quantity, measured, reference, tol=0.05, kind="relative", unit
 
 ROOF = {"check": "kirsch_corrected", "quantity": "roof_hoop", "measured": 0.92, "guard": 0.91,
         "reason": "free hole edge", "doc": "docs/verification.md", "documented_at": "abc"}
-
-
-class Checker:
-    def __init__(self):
-        self.bad = []
-
-    def __call__(self, ok, what):
-        print(("ok    " if ok else "FAIL  ") + what)
-        if not ok:
-            self.bad.append(what)
 
 
 def test_verdicts(check):
@@ -176,13 +168,23 @@ def test_exit_status(check):
         check("| fake_bad | ktg | 2.7 | 3.149 | ± 5 % | - | FAIL |" in md, "full table row FAIL")
 
 
+def test_skipped_program(check):
+    from reports import verify_runs
+    skip = verify_runs.exit_status_record("verify_x", {"exit_code": 77, "log": "skipped: no X"},
+                                          [], {})
+    check(skip is not None and skip["kind"] == "info" and skip["pass"] and "no X" in skip["note"],
+          f"a program that exits 77 gives an unjudged 'skipped' record ({skip})")
+    crash = verify_runs.exit_status_record("verify_x", {"exit_code": 3, "log": "boom"}, [], {})
+    check(crash is not None and not crash["pass"], "a program that exits 3 with no records fails")
+
+
 def main():
-    check = Checker()
-    for t in (test_verdicts, test_classification, test_shipped_list, test_exit_status):
+    check = Checks()
+    for t in (test_verdicts, test_classification, test_shipped_list, test_exit_status,
+              test_skipped_program):
         print(f"== {t.__name__}")
         t(check)
-    print(f"{len(check.bad)} failure(s)")
-    return 1 if check.bad else 0
+    return check.finish()
 
 
 if __name__ == "__main__":

@@ -140,6 +140,9 @@ def exit_status_record(prog, run, got, meta):
     """A failing record when the program's exit status disagrees with its records, else None."""
     code = run["exit_code"]
     tail = "\n".join(run["log"].strip().splitlines()[-5:])
+    if code == 77 and not got:  # the program skipped itself (a missing optional package)
+        return dict(failing_record(prog, "skipped", "exit 77, skipped: %s" % tail, meta),
+                    kind="info", **{"pass": True})
     if not got:
         return failing_record(prog, "result records",
                               "exit %s and no result file; log: %s" % (code, tail), meta)
