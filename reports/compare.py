@@ -5,7 +5,7 @@ example 1, example 4 and the angle series by sphrock and by peridynamics (LAMMPS
 
     /usr/bin/python3 -m reports.compare --build build [--only example4_circular_hole,...]
         [--sph-spacings 2,1.5,1] [--no-sph] [--no-fracture] [--no-elastic] [--reuse]
-        [--out reports/compare]
+        [--elastic-from OLD/compare.json] [--out reports/compare]
 
 For each case of cases/example*.toml (the five examples), cases/strength/*.toml and
 cases/sweeps/*.toml: `sphrock particles` writes outline.json (io/outline_json.hpp), FEM solves
@@ -39,8 +39,8 @@ single-flaw angle series under both damage rules and by peridynamics (LAMMPS PER
 report gets the fracture table, the Hausdorff distances between the methods' crack paths and
 an overlay per specimen. --no-elastic skips the part above.
 
-Not built yet (issue 17): phase-field fracture in DOLFINx, and the finite plate with a hole of
-verify_kirsch_finite_plate, which is not a case file. The report says so.
+The finite plate with a hole of verify_kirsch_finite_plate, which is not a case file, is built
+here from its dimensions (finite_plate_study), when --only is not given.
 """
 import argparse
 import glob
@@ -137,6 +137,46 @@ def fem_study(outline, E, nu, plane, levels=FEM_LEVELS):
             "modulus_settled": settled <= MODULUS_SETTLED}, sol
 
 
+def peterson_ktg(d_over_w):
+    """Peterson/Pilkey's finite-width factor over the gross stress (docs/references.md)."""
+    q = 1 - d_over_w
+    return 0.284 + 2 / q - 0.600 * q + 1.32 * q * q
+
+
+def finite_plate_study(E=1e10, nu=0.25, levels=FEM_LEVELS, segments=512):
+    """verify_kirsch_finite_plate's plate by FEM: a / dx = 10.5, W = 85 dx, H = 169 dx (its
+    default), a central hole (a polygon of `segments` edges), the same platens. Per level: the
+    side-wall peak -s_yy at (+-a, 0) (compression, over sigma_n > 0) and the roof's s_xx
+    (tension), point values on the edges' midpoints (the hole is smooth: they converge)."""
+    dx = 1e-3
+    a, W, H = 10.5 * dx, 85 * dx, 169 * dx
+    c = (W / 2, H / 2)
+    # vertices half a segment off the axes, so that the wall and roof points sit mid-edge
+    ring = [[c[0] + a * math.cos(-2 * math.pi * (k + 0.5) / segments),
+             c[1] + a * math.sin(-2 * math.pi * (k + 0.5) / segments)] for k in range(segments)]
+    outline = {"case": "finite_plate", "dx": dx, "width": W, "height": H,
+               "pieces": [{"outer": [[0, 0], [W, 0], [W, H], [0, H]], "holes": [ring]}],
+               "flaws": [{"type": "hole", "centre": list(c), "radius": a}]}
+    h0 = W / 8
+    hf0 = min(h0 / 8, shortest_hole_edge(outline))
+    rows = []
+    for k in range(levels):
+        t0 = time.monotonic()
+        mesh = fem_elastic.make_mesh(outline, h0 / 2 ** k, hf0 / 2 ** k)
+        sol = fem_elastic.solve(mesh, E, nu, SPH_DELTA, W, H, "strain")
+        r_in = a * (math.cos(math.pi / segments) + 1e-9)  # on the edge's midpoint
+        pts = np.array([[c[0] + r_in, c[1]], [c[0] - r_in, c[1]], [c[0], c[1] + r_in]])
+        st = sol.stress_at(pts) / sol.nominal_stress
+        rows.append({"level": k, "cells": sol.cells, "dofs": sol.dofs,
+                     "side_wall": float(-0.5 * (st[0, 1] + st[1, 1])), "roof": float(st[2, 0]),
+                     "wall_s": time.monotonic() - t0})
+    return {"d_over_w": 2 * a / W, "levels": rows,
+            "peterson_ktg": peterson_ktg(2 * a / W),
+            "order": fem_elastic.observed_order([r["side_wall"] for r in rows])
+            if len(rows) >= 3 else None,
+            "change_last": abs(rows[-1]["side_wall"] / rows[-2]["side_wall"] - 1)}
+
+
 def quasi_static_sets(config, height):
     """The overrides that make an SPH run static at its target: the platens held for
     HOLD_TRANSITS transits of the bar wave (T = H / c, c = sqrt(E' / rho)) with velocity damping
@@ -221,12 +261,13 @@ def fracture_sections(doc, fracture):
     doc.h("Fracture: sphrock's two damage rules, peridynamics (LAMMPS PERI) and phase field "
           "(DOLFINx)")
     doc.p("The same lattice, material and platen speed; 2e-8 m per platen per step (four times "
-          "Ren et al.'s rate). Stresses are the mean platen stress (force / W). First crack: "
-          "sphrock, the last series row before a failed particle; peridynamics, the first record "
-          "with a particle that lost 35 % of its bonds. Peridynamics is bond-based "
+          "Ren et al.'s rate). Stresses are the mean platen stress (force / W). First crack: the "
+          "last record before the first cracked point (sphrock: a failed particle; "
+          "peridynamics: a particle that lost 35 % of its bonds; phase field: d >= 0.95). "
+          "Peridynamics is bond-based "
           "(pair peri/pmb, nu = 1/4, horizon 3 dx, critical stretch from G_f); the phase field is "
-          "AT2 with the spectral split and a history field, l = 27 E G_f / (256 f_t^2), the "
-          "first crack where d first reaches 0.95 (docs/compare.md).")
+          "AT2 with the spectral split and a history field, l = 27 E G_f / (256 f_t^2) "
+          "(docs/compare.md).")
     rows = []
     for name, r in fracture.items():
         for m, v in r["methods"].items():
@@ -242,6 +283,17 @@ def fracture_sections(doc, fracture):
     doc.table(["specimen", "method", "size", "first crack [MPa]", "peak [MPa]",
                "peak / intact", "at shortening [mm]", "first cracks at [mm]", "cracks",
                "wall [s]"], rows)
+    doc.h("Cost per method")
+    rows = []
+    for method in sorted({m for r in fracture.values() for m in r["methods"]}):
+        runs = [r["methods"][method] for r in fracture.values() if method in r["methods"]]
+        walls = [v["wall_s"] for v in runs if v.get("wall_s") is not None]
+        reused = sum(1 for v in runs if v.get("reused"))
+        rows.append([method, str(len(runs)), fmt(sum(walls), 4), fmt(max(walls), 3) if walls
+                     else "-", f"{reused} reused" if reused else ""])
+    doc.p("Wall time of the runs (sphrock: 2 threads; peridynamics: one LAMMPS process; phase "
+          "field: one process, MUMPS), the machine's load as it was.")
+    doc.table(["method", "specimens", "total wall [s]", "longest [s]", ""], rows)
     doc.h("Crack paths: Hausdorff distance over W between the methods")
     rows = []
     for name, r in fracture.items():
@@ -254,7 +306,21 @@ def fracture_sections(doc, fracture):
             doc.figure(r["figure"], f"{name}: crack paths by method (stars: first cracks).")
 
 
-def report(a, results, problems, wall, fracture=None):
+def plate_section(doc, plate):
+    doc.h("The finite plate with a hole (verify_kirsch_finite_plate's plate)")
+    doc.p(f"a / dx = 10.5, W = 85 dx, H = 169 dx, d/W = {plate['d_over_w']:.4f}, the same "
+          "platens, P2; point values at the hole edge over sigma_n. Peterson/Pilkey's factor "
+          f"for this d/W (remote stress, not platens): {plate['peterson_ktg']:.4f}. SPH "
+          "(docs/verification.md, verify_kirsch_finite_plate at a / dx = 10.5): 3.016 with the "
+          "free edge, 3.267 with hole ghosts.")
+    rows = [[str(r["level"]), str(r["cells"]), str(r["dofs"]), fmt(r["side_wall"], 6),
+             fmt(r["roof"], 5)] for r in plate["levels"]]
+    rows.append(["order", "", "", fmt(plate["order"], 3), ""])
+    doc.table(["level", "cells", "unknowns", "side-wall -s_yy / sigma_n", "roof s_xx / sigma_n"],
+              rows)
+
+
+def report(a, results, problems, wall, fracture=None, plate=None):
     doc = Document("sphrock: the same specimens by FEM, side by side (make compare)")
     doc.p("Elastic fields by FEM, and fracture by sphrock's two damage rules and by "
           "peridynamics; phase-field fracture is not built (see the last section). Commands: `make compare` or `/usr/bin/python3 -m reports.compare --build "
@@ -307,11 +373,10 @@ def report(a, results, problems, wall, fracture=None):
         if r.get("figure"):
             doc.figure(r["figure"], f"{name}: the SPH stress error at the finest spacing, over "
                                     "sigma_n (FEM scaled to the frame's shortening).")
+    if plate:
+        plate_section(doc, plate)
     if fracture:
         fracture_sections(doc, fracture)
-    doc.h("Not built yet")
-    doc.bullets([
-        "The finite plate with a hole of verify_kirsch_finite_plate (not a case file)."])
     if problems:
         doc.h("Problems")
         doc.bullets(problems)
@@ -337,6 +402,9 @@ def parse_args(argv):
     ap.add_argument("--no-fracture", action="store_true",
                     help="skip the fracture comparison (reports.compare_fracture)")
     ap.add_argument("--no-elastic", action="store_true", help="skip the FEM and elastic SPH part")
+    ap.add_argument("--elastic-from", default="",
+                    help="take the elastic part from an earlier compare.json (copy it first: "
+                         "OUT/compare.json is rewritten)")
     ap.add_argument("--reuse", action="store_true",
                     help="keep fracture runs that finished before (summary.json status ok)")
     return ap.parse_args(argv)
@@ -353,6 +421,12 @@ def main(argv=None):
     factors = [float(v) for v in a.sph_spacings.split(",") if v.strip()]
     os.makedirs(a.out, exist_ok=True)
     results, problems = {}, []
+    stored = None
+    if a.elastic_from:  # the elastic part of an earlier run, as its compare.json recorded it
+        with open(a.elastic_from) as f:
+            stored = json.load(f)
+        results = stored.get("results") or {}
+        a.no_elastic = True
     for name, case in ({} if a.no_elastic else cases).items():
         r = results.setdefault(name, {"case": case})
         try:
@@ -396,6 +470,14 @@ def main(argv=None):
                 s = np.log([q["spacing"] for q in runs])
                 e = np.log([q["l2_relative"] for q in runs])
                 r["sph_order"][variant] = float(np.polyfit(s, e, 1)[0])
+    plate = stored.get("finite_plate") if stored else None
+    if not a.no_elastic and not a.only:
+        try:
+            plate = finite_plate_study(levels=a.levels)
+            print(f"finite plate: side-wall peak {plate['levels'][-1]['side_wall']:.5g} "
+                  f"sigma_n (Peterson/Pilkey {plate['peterson_ktg']:.4g})", flush=True)
+        except Exception as e:  # noqa: BLE001
+            problems.append(f"finite plate: FEM: {type(e).__name__}: {e}")
     fracture = None
     if not a.no_fracture:
         only = [n for n in cases if n in compare_fracture.FRACTURE_CASES]
@@ -403,9 +485,10 @@ def main(argv=None):
                                               reuse=a.reuse)
         problems += fp
     wall = time.monotonic() - t0
-    report(a, results, problems, wall, fracture).write(a.out)
+    report(a, results, problems, wall, fracture, plate).write(a.out)
     with open(os.path.join(a.out, "compare.json"), "w") as f:
-        json.dump({"results": results, "fracture": fracture, "problems": problems,
+        json.dump({"results": results, "finite_plate": plate, "fracture": fracture,
+                   "problems": problems,
                    "wall_s": wall}, f, indent=1, default=str)
     print(f"wrote {a.out}/report.md, index.html, compare.json in {wall:.0f} s; "
           f"{len(problems)} problem(s)")

@@ -48,6 +48,19 @@ PF_STEP = 2.5e-6  # [m] the phase-field load step (shortening): about 30 steps t
 PF_H_OVER_L = 1.0  # the phase-field mesh size over l in make compare (docs/compare.md: at 0.5)
 
 
+def first_crack_from_series(path, column):
+    """The first crack's load from a method's series.csv: the last row before the first with a
+    cracked point (the rule of sphrock's column above, applied to runs written before the
+    scripts kept it)."""
+    rows = np.genfromtxt(path, delimiter=",", names=True)
+    k = np.nonzero(rows[column] > 0)[0]
+    if not len(k):
+        return {"first_crack_stress": None, "first_crack_displacement": None}
+    j = max(int(k[0]) - 1, 0)
+    return {"first_crack_stress": float(rows["mean_stress"][j]),
+            "first_crack_displacement": float(rows["platen_displacement"][j])}
+
+
 def sph_fracture(build, case, rundir, rule, threads, reuse, sets=()):
     """One sphrock fracture run and its measures."""
     done = os.path.join(rundir, "summary.json")
@@ -106,6 +119,7 @@ def peri_run(build, case, rundir, platen_speed, max_displacement, reuse, spacing
                                f"{(r.stderr or r.stdout)[-400:]}")
     with open(done) as f:
         s = json.load(f)
+    s.update(first_crack_from_series(os.path.join(rundir, "series.csv"), "broken"))
     s["method"] = "peridynamics"
     s["reused"] = reused
     return s
@@ -125,6 +139,7 @@ def phase_field_run(build, case, rundir, max_displacement, reuse, h_over_l=PF_H_
                                f"{(r.stderr or r.stdout)[-400:]}")
     with open(done) as f:
         s = json.load(f)
+    s.update(first_crack_from_series(os.path.join(rundir, "series.csv"), "cracked"))
     s["method"], s["reused"] = "phase_field", reused
     return s
 
@@ -135,7 +150,17 @@ def overlay_figure(out, name, methods):
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, len(methods), figsize=(2.6 * len(methods), 5.2), sharey=True)
     axes = np.atleast_1d(axes)
+    rings = []  # the flaws' outlines, from a peridynamic or phase-field run's outline.json
+    for r in methods.values():
+        path = os.path.join(os.path.dirname(r["cracks_json"]), "particles", "outline.json")
+        if os.path.exists(path):
+            with open(path) as f:
+                rings = [h for pc in json.load(f)["pieces"] for h in pc["holes"]]
+            break
     for ax, (m, r) in zip(axes, methods.items()):
+        for ring in rings:
+            q = np.asarray(ring + ring[:1]) * 1e3
+            ax.plot(q[:, 0], q[:, 1], "-", color="0.5", lw=0.8)
         with open(r["cracks_json"]) as f:
             c = json.load(f)
         for crack in c.get("cracks", []):

@@ -13,7 +13,6 @@ what the rate changes. A run stopped after the specimen has come apart (a partic
 bounds, exit 3) keeps its peak: the summary's peak comes from the steps before the stop.
 """
 import argparse
-import json
 import os
 import sys
 

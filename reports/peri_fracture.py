@@ -28,7 +28,9 @@ What it does:
 - The particles within delta of the platens keep their bonds (a no-fail zone, as peridynamic
   studies of compression use): else the first cracks start at the loaded corners.
 - The run ends at the case's target shortening (loading.target_displacement, both platens, as
-  sphrock counts it), or once the force has fallen below half its
+  sphrock counts it), once half the particles have cracked (the rest is rubble jammed between
+  the platens: without this rule the 90 deg slot's run read 831 MPa from its contact forces,
+  against a real peak of 4.2 MPa), or once the force has fallen below half its
   peak after the first broken particle.
 - Outputs in DIR: series.csv (platen displacement, mean platen stress, broken particles),
   cracks.json (crack_extract's polylines, the same format as sphrock's, from the particles
@@ -61,6 +63,8 @@ DT_SAFETY = 0.5  # of the stable step sqrt(2 rho / sum V c / |xi|) (Silling and 
 CHUNK_STEPS = 200  # the stop test and the damage record: every CHUNK_STEPS steps at most,
 CHUNK_SHORTENING = 0.005  # and at least every 0.5 % of the target shortening
 STOP_BELOW_PEAK = 0.5
+FRAGMENTED = 0.5  # the run also ends once this fraction of the particles has cracked: the rest
+# is rubble jammed between the platens, whose contact forces are not the specimen's strength
 
 
 def available():
@@ -182,6 +186,8 @@ def lammps_input(p):
         "if \"${stress} > ${peak}\" then \"variable peak internal ${stress}\"",
         "if \"${nb} > 0 && ${stress} < ${below}\" then "
         "\"print 'sphrock-peri: stopped below half the peak'\" \"jump SELF done\"",
+        f"if \"${{nb}} > {FRAGMENTED * p['n']:.0f}\" then "
+        "\"print 'sphrock-peri: fragmented'\" \"jump SELF done\"",
         f"if \"${{disp}} >= {p['max_disp']:.9g}\" then "
         "\"print 'sphrock-peri: reached the maximum displacement'\" \"jump SELF done\"",
         "jump SELF chunk",
@@ -267,7 +273,7 @@ def run(a):
              y0=ymin, y1=ymax, x0=x[:, 0].min(), x1=x[:, 0].max(),
              vx=0.5 * rate * nu_pd / (1 - nu_pd) * (x[:, 0].max() - x[:, 0].min()),
              platen_type=platen_type, force_scale=volume / thickness / W, dt=dt,
-             chunk=chunk, series_every=max(1, chunk // 4), max_disp=max_disp)
+             n=len(x), chunk=chunk, series_every=max(1, chunk // 4), max_disp=max_disp)
     write_data(os.path.join(a.out, "specimen.data"), x, types, platen_type, volume,
                rho, dx, outline["case"])
     with open(os.path.join(a.out, "in.peri"), "w") as f:
@@ -307,7 +313,8 @@ def run(a):
     frame = {"x0": x, "damage": crack, "failure_displacement": fail_disp,
              "failure_mode": crack}
     cracks = runio.extract_cracks(a.build, frame, dx, a.out)
-    k_peak = int(np.argmax(series[:, 1]))
+    intact_rows = series[:, 2] <= FRAGMENTED * len(x)
+    k_peak = int(np.argmax(np.where(intact_rows, series[:, 1], -np.inf)))
     broken = np.nonzero(series[:, 2] > 0)[0]
     first_sites = []
     if (first >= 0).any():
@@ -321,8 +328,11 @@ def run(a):
         "steps": int(round(series[-1, 0] / (2 * a.platen_speed * dt))), "platen_speed":
         a.platen_speed, "stop": stop, "peak_stress": float(series[k_peak, 1]),
         "peak_displacement": float(series[k_peak, 0]),
-        "first_crack_stress": float(series[broken[0], 1]) if len(broken) else None,
-        "first_crack_displacement": float(series[broken[0], 0]) if len(broken) else None,
+        # the load that started the first crack: the last record before it (as sphrock's
+        # reports take it; a brittle crack runs through within one record, the load gone)
+        "first_crack_stress": float(series[max(broken[0] - 1, 0), 1]) if len(broken) else None,
+        "first_crack_displacement": float(series[max(broken[0] - 1, 0), 0]) if len(broken)
+        else None,
         "first_crack_sites": first_sites, "cracks": len(cracks.get("cracks", [])),
         "cracks_json": os.path.join(a.out, "cracks.json"),
         "crack_displacement": float(steps[k_crack] * dt * 2 * a.platen_speed),

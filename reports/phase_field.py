@@ -216,8 +216,11 @@ def run(a):
         "elements": res["cells"], "dofs": res["dofs"], "length_scale": res["ell"],
         "mesh_size": res["h"], "steps": len(rows), "iterations": int(rows[:, 3].sum()),
         "peak_stress": float(rows[k_peak, 1]), "peak_displacement": float(rows[k_peak, 0]),
-        "first_crack_stress": float(rows[broken[0], 1]) if len(broken) else None,
-        "first_crack_displacement": float(rows[broken[0], 0]) if len(broken) else None,
+        # the load that started the first crack: the last record before it (as sphrock's
+        # reports take it; a brittle crack runs through within one record, the load gone)
+        "first_crack_stress": float(rows[max(broken[0] - 1, 0), 1]) if len(broken) else None,
+        "first_crack_displacement": float(rows[max(broken[0] - 1, 0), 0]) if len(broken)
+        else None,
         "first_crack_sites": sites, "cracks": len(cracks.get("cracks", [])),
         "cracks_json": os.path.join(a.out, "cracks.json"),
         "crack_displacement": float(rows[k_crack, 0]),

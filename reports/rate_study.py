@@ -12,7 +12,6 @@ Shows:  reports/rate_study/{index.html,report.md,rate_study.json}: the peak forc
         targets (the fracture issue's): peak within 3 %, paths within 0.05 W.
 """
 import argparse
-import json
 import os
 import sys
 

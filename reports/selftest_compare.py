@@ -7,6 +7,9 @@ and the intact specimen in SPH at four times its spacing. Checks that could fail
   the roof and floor in tension (disc-averaged s1 > 0), the side walls' s1 near zero beside them;
 - outline.json's rings hold the specimen's area (W H minus the hole, within the chord error);
 - the SPH run's stress is within 10 % (relative L2) of the uniform FEM field;
+- verify_kirsch_finite_plate's plate by FEM on two coarse levels: the side-wall peak within 3 %
+  of Peterson/Pilkey's factor (3.2368 at d/W = 21/85; the finest level of make compare is
+  within 0.3 % of it);
 - peridynamics (reports.peri_fracture, LAMMPS PERI) on example 4 at 2 mm (about 1,200
   particles): an apparent modulus between 0.75 and 1 of the plane-strain one, the first
   cracks at the hole (within a horizon of its roof or floor), a peak at or above the first
@@ -29,7 +32,7 @@ import tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 
-from reports import compare_fracture, fem_elastic, peri_fracture, strength  # noqa: E402
+from reports import compare, compare_fracture, fem_elastic, peri_fracture, strength  # noqa: E402
 from reports.selftest_checks import Checks  # noqa: E402
 
 
@@ -87,6 +90,11 @@ def main(argv=None):
               f"intact SPH at 4 x spacing: L2 relative error below 0.10 "
               f"({[x['l2_relative'] for x in sph]})")
         check(os.path.exists(os.path.join(out, "index.html")), "index.html written")
+        plate = compare.finite_plate_study(levels=2)["levels"][-1]
+        ktg = compare.peterson_ktg(21 / 85)
+        check(abs(plate["side_wall"] / ktg - 1) < 0.03,
+              f"finite plate, two coarse levels: side-wall peak {plate['side_wall']:.4f} sigma_n "
+              f"within 3 % of Peterson/Pilkey's {ktg:.4f}")
         have_peri, why = peri_fracture.available()
         if not have_peri:
             print(f"skipped: the peridynamic part: {why}")

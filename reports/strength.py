@@ -33,7 +33,7 @@ import sys
 import numpy as np
 
 from reports import analysis, runio
-from reports.document import Document, Thumb
+from reports.document import Document
 
 RULES = ("stress_free", "crack_band")
 RULE_TITLES = {"stress_free": "stress_free (Ren et al.)", "crack_band": "crack_band",
