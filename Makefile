@@ -9,7 +9,8 @@
 #   make validate the rock-mechanics tests against laboratory data, both damage rules (UCS,
 #                 modulus, Brazilian disc, flawed specimens), write reports/validate/
 #   make compare  every stored specimen's elastic field by FEM (DOLFINx, Gmsh), refined three
-#                 times, against SPH for the examples; write reports/compare/
+#                 times, against SPH for the examples; examples 1, 4 and the angle series
+#                 cracked by SPH, peridynamics (LAMMPS PERI) and phase field; reports/compare/
 #   make sweep    Ren et al.'s (2023) sensitivity sweeps (angle, width, length) with an ensemble
 #                 of strength fields: the Snakemake workflow workflow/Snakefile, --cores from nproc
 # The reports are the Python package reports/, run from the repository root as
@@ -35,7 +36,7 @@ build-asan: deps
 	@cmake --build $(ASAN) -j $(JOBS) --target sphrock_unit
 
 test: build build-asan
-	@bash tools/deps.sh workflow compare   # snakemake, DOLFINx, Gmsh: their tests skip without them
+	@bash tools/deps.sh workflow compare   # snakemake, DOLFINx, Gmsh, LAMMPS: their tests skip without them
 	@echo "== sanitizer build (ASan + UBSan): unit tests"
 	@cd $(ASAN) && ctest -L unit -j $(JOBS) --output-on-failure
 	@echo "== release build: unit tests and the quick verification subset"
