@@ -164,6 +164,55 @@ def crack_frame(frames, final):
     return cands[0] if cands else (frames[-1][0], final, 0.0)
 
 
+def clusters(pts, gap):
+    """Centres of the groups of points closer than gap to one another (greedy, single link)."""
+    left, out = list(range(len(pts))), []
+    while left:
+        group, grow = [left.pop(0)], True
+        while grow:
+            grow = False
+            for k in left[:]:
+                if np.min(np.linalg.norm(pts[group] - pts[k], axis=1)) < gap:
+                    group.append(k)
+                    left.remove(k)
+                    grow = True
+        out.append(pts[group].mean(axis=0).tolist())
+    return out
+
+
+def first_crack(shortening, stress, cracked_count):
+    """The load that started the first crack, by the rule of sphrock's reports: the last record
+    before the first with a cracked point (a brittle crack runs through within one record, its
+    load gone). {first_crack_stress, first_crack_displacement}, None without a crack."""
+    k = np.nonzero(np.asarray(cracked_count) > 0)[0]
+    if not len(k):
+        return {"first_crack_stress": None, "first_crack_displacement": None}
+    j = max(int(k[0]) - 1, 0)
+    return {"first_crack_stress": float(stress[j]), "first_crack_displacement": float(shortening[j])}
+
+
+def record_cracks(build, points, cracked, shortening, spacing, workdir, site_gap):
+    """Cracks of another method's records (peridynamics, phase field) by crack_frame's rule:
+    cracked (records x points, bool) at the shortenings of the records. Extracts the polylines
+    (runio.extract_cracks -> workdir/cracks.json) in the last record with at most
+    CRACK_FRACTION of the points cracked, else the first with any. Returns {cracks,
+    crack_displacement, crack_failed_fraction, first_crack_sites}: the sites are the centres of
+    the groups of points that cracked in the first record with any."""
+    frac = cracked.mean(axis=1)
+    early = np.nonzero((frac > 0) & (frac <= CRACK_FRACTION))[0]
+    k = early[-1] if len(early) else (int(np.argmax(frac > 0)) if frac.any() else -1)
+    first = np.where(cracked.any(axis=0), cracked.argmax(axis=0), -1)
+    frame = {"x0": points, "damage": cracked[k].astype(float), "failure_mode":
+             cracked[k].astype(float),
+             "failure_displacement": np.where(first >= 0, shortening[np.maximum(first, 0)],
+                                              np.nan)}
+    cracks = runio.extract_cracks(build, frame, spacing, workdir)
+    sites = (clusters(points[first == first[first >= 0].min()], site_gap)
+             if (first >= 0).any() else [])
+    return {"cracks": len(cracks.get("cracks", [])), "crack_displacement": float(shortening[k]),
+            "crack_failed_fraction": float(frac[k]), "first_crack_sites": sites}
+
+
 def draw_figures(outdir, name, title, r, sel, crack, dx):
     """The run's four figures; returns their file names."""
     cd, cframe, cracks = crack

@@ -53,7 +53,7 @@ import time
 import numpy as np
 
 from reports import analysis, compare_fracture, fem_elastic, runio
-from reports.document import Document
+from reports.document import Document, fmt
 
 DISC_RADIUS = 2e-3  # [m] the tip measure's disc (>= 2 x the coarsest SPH spacing of the examples)
 FEM_LEVELS = 4
@@ -248,64 +248,6 @@ def error_figure(out, name, frame, err):
     return path
 
 
-def fmt(v, digits=4):
-    return "-" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{digits}g}"
-
-
-def mpa(v):
-    return "-" if v is None else f"{v / 1e6:.3g}"
-
-
-def fracture_sections(doc, fracture):
-    """The fracture table, the Hausdorff distances and the overlays (reports.compare_fracture)."""
-    doc.h("Fracture: sphrock's two damage rules, peridynamics (LAMMPS PERI) and phase field "
-          "(DOLFINx)")
-    doc.p("The same lattice, material and platen speed; 2e-8 m per platen per step (four times "
-          "Ren et al.'s rate). Stresses are the mean platen stress (force / W). First crack: the "
-          "last record before the first cracked point (sphrock: a failed particle; "
-          "peridynamics: a particle that lost 35 % of its bonds; phase field: d >= 0.95). "
-          "Peridynamics is bond-based "
-          "(pair peri/pmb, nu = 1/4, horizon 3 dx, critical stretch from G_f); the phase field is "
-          "AT2 with the spectral split and a history field, l = 27 E G_f / (256 f_t^2) "
-          "(docs/compare.md).")
-    rows = []
-    for name, r in fracture.items():
-        for m, v in r["methods"].items():
-            sites = "; ".join(f"({x * 1e3:.1f}, {y * 1e3:.1f})"
-                              for x, y in v.get("first_crack_sites", [])[:4])
-            size = (f"{v['particles']} particles" if "particles" in v else
-                    f"{v.get('elements', '-')} cells (h {v.get('mesh_size', 0) * 1e3:.2g} mm)")
-            rows.append([name, m, size, mpa(v.get("first_crack_stress")),
-                         mpa(v["peak_stress"]), fmt(v.get("over_intact"), 3),
-                         fmt(v["peak_displacement"] * 1e3, 3), sites or "-",
-                         str(v.get("cracks", "-")), fmt(v.get("wall_s"), 3) +
-                         (" (reused)" if v.get("reused") else "")])
-    doc.table(["specimen", "method", "size", "first crack [MPa]", "peak [MPa]",
-               "peak / intact", "at shortening [mm]", "first cracks at [mm]", "cracks",
-               "wall [s]"], rows)
-    doc.h("Cost per method")
-    rows = []
-    for method in sorted({m for r in fracture.values() for m in r["methods"]}):
-        runs = [r["methods"][method] for r in fracture.values() if method in r["methods"]]
-        walls = [v["wall_s"] for v in runs if v.get("wall_s") is not None]
-        reused = sum(1 for v in runs if v.get("reused"))
-        rows.append([method, str(len(runs)), fmt(sum(walls), 4), fmt(max(walls), 3) if walls
-                     else "-", f"{reused} reused" if reused else ""])
-    doc.p("Wall time of the runs (sphrock: 2 threads; peridynamics: one LAMMPS process; phase "
-          "field: one process, MUMPS), the machine's load as it was.")
-    doc.table(["method", "specimens", "total wall [s]", "longest [s]", ""], rows)
-    doc.h("Crack paths: Hausdorff distance over W between the methods")
-    rows = []
-    for name, r in fracture.items():
-        for pair, h in r.get("hausdorff", {}).items():
-            rows.append([name, pair, fmt(h.get("normalised"), 3),
-                         f"{h.get('paths_a', '-')} / {h.get('paths_b', '-')}"])
-    doc.table(["specimen", "methods", "Hausdorff / W", "paths"], rows)
-    for name, r in fracture.items():
-        if r.get("figure"):
-            doc.figure(r["figure"], f"{name}: crack paths by method (stars: first cracks).")
-
-
 def plate_section(doc, plate):
     doc.h("The finite plate with a hole (verify_kirsch_finite_plate's plate)")
     doc.p(f"a / dx = 10.5, W = 85 dx, H = 169 dx, d/W = {plate['d_over_w']:.4f}, the same "
@@ -321,10 +263,10 @@ def plate_section(doc, plate):
 
 
 def report(a, results, problems, wall, fracture=None, plate=None):
-    doc = Document("sphrock: the same specimens by FEM, side by side (make compare)")
-    doc.p("Elastic fields by FEM, and fracture by sphrock's two damage rules and by "
-          "peridynamics; phase-field fracture is not built (see the last section). Commands: `make compare` or `/usr/bin/python3 -m reports.compare --build "
-          f"{a.build}`. Wall time of this report: {wall:.0f} s.")
+    doc = Document("sphrock: the same specimens by other methods, side by side (make compare)")
+    doc.p("Elastic fields by FEM against SPH, and fracture by sphrock's two damage rules, "
+          "peridynamics and phase field. Commands: `make compare` or `/usr/bin/python3 -m "
+          f"reports.compare --build {a.build}`. Wall time of this report: {wall:.0f} s.")
     doc.h("FEM convergence, every stored specimen")
     doc.p("P2 plane strain, four meshes (h0 = W/8, about h0/8 along the flaws, halved at each "
           "level). Apparent modulus sigma_n H / (E' delta); the flaw points' measure is the "
@@ -376,7 +318,7 @@ def report(a, results, problems, wall, fracture=None, plate=None):
     if plate:
         plate_section(doc, plate)
     if fracture:
-        fracture_sections(doc, fracture)
+        compare_fracture.report_sections(doc, fracture)
     if problems:
         doc.h("Problems")
         doc.bullets(problems)

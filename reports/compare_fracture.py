@@ -33,6 +33,7 @@ import sys
 import numpy as np
 
 from reports import analysis, fem_elastic, peri_fracture, runio
+from reports.document import fmt
 
 FRACTURE_CASES = {
     "example1_inclined_crack": "cases/example1_inclined_crack.toml",
@@ -46,19 +47,6 @@ METHOD_COLOURS = {"stress_free": "tab:blue", "crack_band": "tab:green", "peridyn
                   "phase_field": "tab:purple"}
 PF_STEP = 2.5e-6  # [m] the phase-field load step (shortening): about 30 steps to example 1's peak
 PF_H_OVER_L = 1.0  # the phase-field mesh size over l in make compare (docs/compare.md: at 0.5)
-
-
-def first_crack_from_series(path, column):
-    """The first crack's load from a method's series.csv: the last row before the first with a
-    cracked point (the rule of sphrock's column above, applied to runs written before the
-    scripts kept it)."""
-    rows = np.genfromtxt(path, delimiter=",", names=True)
-    k = np.nonzero(rows[column] > 0)[0]
-    if not len(k):
-        return {"first_crack_stress": None, "first_crack_displacement": None}
-    j = max(int(k[0]) - 1, 0)
-    return {"first_crack_stress": float(rows["mean_stress"][j]),
-            "first_crack_displacement": float(rows["platen_displacement"][j])}
 
 
 def sph_fracture(build, case, rundir, rule, threads, reuse, sets=()):
@@ -87,7 +75,7 @@ def sph_fracture(build, case, rundir, rule, threads, reuse, sets=()):
     first_sites = []
     if onset.any() and np.isfinite(fd[onset]).any():
         first = onset & (fd <= np.nanmin(fd[onset]) * (1 + 1e-9))
-        first_sites = peri_fracture.clusters(final["x0"][first], 2 * dx)
+        first_sites = analysis.clusters(final["x0"][first], 2 * dx)
     return {
         "method": rule, "particles": int(s["particles"]), "spacing": dx,
         "peak_stress": s["peak_force"] / width, "peak_displacement": s["peak_force_displacement"],
@@ -104,44 +92,34 @@ def sph_fracture(build, case, rundir, rule, threads, reuse, sets=()):
         "reused": ran is None, "width": width, "height": height}
 
 
-def peri_run(build, case, rundir, platen_speed, max_displacement, reuse, spacing=None, ranks=1):
+def method_run(module, method, build, case, rundir, reuse, options):
+    """`python3 -m reports.<module> CASE --build B --out RUNDIR OPTIONS` (peri_fracture or
+    phase_field) unless --reuse finds its summary.json; returns the summary."""
     done = os.path.join(rundir, "summary.json")
     reused = reuse and os.path.exists(done)
     if not reused:
-        args = [case, "--build", build, "--out", rundir, "--platen-speed", repr(platen_speed),
-                "--np", str(ranks), "--max-displacement", repr(max_displacement)]
-        if spacing:
-            args += ["--spacing", repr(spacing)]
-        r = subprocess.run([sys.executable, "-m", "reports.peri_fracture"] + args,
-                           capture_output=True, text=True)
+        r = subprocess.run([sys.executable, "-m", f"reports.{module}", case, "--build", build,
+                            "--out", rundir] + options, capture_output=True, text=True)
         if r.returncode != 0:
-            raise RuntimeError(f"peri_fracture exited {r.returncode}: "
+            raise RuntimeError(f"{module} exited {r.returncode}: "
                                f"{(r.stderr or r.stdout)[-400:]}")
     with open(done) as f:
         s = json.load(f)
-    s.update(first_crack_from_series(os.path.join(rundir, "series.csv"), "broken"))
-    s["method"] = "peridynamics"
-    s["reused"] = reused
+    s["method"], s["reused"] = method, reused
     return s
+
+
+def peri_run(build, case, rundir, platen_speed, max_displacement, reuse, spacing=None):
+    options = ["--platen-speed", repr(platen_speed), "--max-displacement",
+               repr(max_displacement)] + (["--spacing", repr(spacing)] if spacing else [])
+    return method_run("peri_fracture", "peridynamics", build, case, rundir, reuse, options)
 
 
 def phase_field_run(build, case, rundir, max_displacement, reuse, h_over_l=PF_H_OVER_L):
-    done = os.path.join(rundir, "summary.json")
-    reused = reuse and os.path.exists(done)
-    if not reused:
-        steps = max(4, int(math.ceil(max_displacement / PF_STEP)))
-        args = [case, "--build", build, "--out", rundir, "--steps", str(steps),
-                "--max-displacement", repr(max_displacement), "--h-over-l", repr(h_over_l)]
-        r = subprocess.run([sys.executable, "-m", "reports.phase_field"] + args,
-                           capture_output=True, text=True)
-        if r.returncode != 0:
-            raise RuntimeError(f"phase_field exited {r.returncode}: "
-                               f"{(r.stderr or r.stdout)[-400:]}")
-    with open(done) as f:
-        s = json.load(f)
-    s.update(first_crack_from_series(os.path.join(rundir, "series.csv"), "cracked"))
-    s["method"], s["reused"] = "phase_field", reused
-    return s
+    steps = max(4, int(math.ceil(max_displacement / PF_STEP)))
+    options = ["--steps", str(steps), "--max-displacement", repr(max_displacement),
+               "--h-over-l", repr(h_over_l)]
+    return method_run("phase_field", "phase_field", build, case, rundir, reuse, options)
 
 
 def overlay_figure(out, name, methods):
@@ -250,6 +228,61 @@ def study(build, out, runs, only=(), rules=RULES, threads=2, reuse=False, quick_
             if m and base:
                 m["over_intact"] = m["peak_stress"] / base["peak_stress"]
     return results, problems
+
+
+def _mpa(v):
+    return "-" if v is None else f"{v / 1e6:.3g}"
+
+
+def report_sections(doc, fracture):
+    """The fracture table, the cost per method, the Hausdorff distances and the overlays, into
+    reports.compare's Document."""
+    doc.h("Fracture: sphrock's two damage rules, peridynamics (LAMMPS PERI) and phase field "
+          "(DOLFINx)")
+    doc.p("The same lattice, material and platen speed; 2e-8 m per platen per step (four times "
+          "Ren et al.'s rate). Stresses are the mean platen stress (force / W). First crack: the "
+          "last record before the first cracked point (sphrock: a failed particle; "
+          "peridynamics: a particle that lost 35 % of its bonds; phase field: d >= 0.95). "
+          "Peridynamics is bond-based "
+          "(pair peri/pmb, nu = 1/4, horizon 3 dx, critical stretch from G_f); the phase field is "
+          "AT2 with the spectral split and a history field, l = 27 E G_f / (256 f_t^2) "
+          "(docs/compare.md).")
+    rows = []
+    for name, r in fracture.items():
+        for m, v in r["methods"].items():
+            sites = "; ".join(f"({x * 1e3:.1f}, {y * 1e3:.1f})"
+                              for x, y in v.get("first_crack_sites", [])[:4])
+            size = (f"{v['particles']} particles" if "particles" in v else
+                    f"{v.get('elements', '-')} cells (h {v.get('mesh_size', 0) * 1e3:.2g} mm)")
+            rows.append([name, m, size, _mpa(v.get("first_crack_stress")),
+                         _mpa(v["peak_stress"]), fmt(v.get("over_intact"), 3),
+                         fmt(v["peak_displacement"] * 1e3, 3), sites or "-",
+                         str(v.get("cracks", "-")), fmt(v.get("wall_s"), 3) +
+                         (" (reused)" if v.get("reused") else "")])
+    doc.table(["specimen", "method", "size", "first crack [MPa]", "peak [MPa]",
+               "peak / intact", "at shortening [mm]", "first cracks at [mm]", "cracks",
+               "wall [s]"], rows)
+    doc.h("Cost per method")
+    rows = []
+    for method in sorted({m for r in fracture.values() for m in r["methods"]}):
+        runs = [r["methods"][method] for r in fracture.values() if method in r["methods"]]
+        walls = [v["wall_s"] for v in runs if v.get("wall_s") is not None]
+        reused = sum(1 for v in runs if v.get("reused"))
+        rows.append([method, str(len(runs)), fmt(sum(walls), 4), fmt(max(walls), 3) if walls
+                     else "-", f"{reused} reused" if reused else ""])
+    doc.p("Wall time of the runs (sphrock: 2 threads; peridynamics: one LAMMPS process; phase "
+          "field: one process, MUMPS), the machine's load as it was.")
+    doc.table(["method", "specimens", "total wall [s]", "longest [s]", ""], rows)
+    doc.h("Crack paths: Hausdorff distance over W between the methods")
+    rows = []
+    for name, r in fracture.items():
+        for pair, h in r.get("hausdorff", {}).items():
+            rows.append([name, pair, fmt(h.get("normalised"), 3),
+                         f"{h.get('paths_a', '-')} / {h.get('paths_b', '-')}"])
+    doc.table(["specimen", "methods", "Hausdorff / W", "paths"], rows)
+    for name, r in fracture.items():
+        if r.get("figure"):
+            doc.figure(r["figure"], f"{name}: crack paths by method (stars: first cracks).")
 
 
 def parse_args(argv):

@@ -16,6 +16,7 @@ reproduced, not reproduced, ...) are coloured by it in the HTML.
 """
 import base64
 import html
+import math
 import os
 import re
 
@@ -27,6 +28,11 @@ _VERDICT_CLASSES = (
     ("not measured", "info"), ("not run", "info"), ("reproduced", "good"), ("PASS", "good"),
     ("FAIL", "bad"), ("MISS", "bad"), ("info", "info"), ("as documented", "good"),
 )
+
+
+def fmt(v, digits=4):
+    """A number for a table cell: digits significant figures, "-" for None or NaN."""
+    return "-" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{digits}g}"
 
 
 def verdict_class(text):

@@ -170,6 +170,34 @@ class Solution:
         return out
 
 
+def platen_bcs(mesh, V, width, height):
+    """sphrock's platens on the vector space V: u_y imposed on the top and bottom edges (the
+    returned functions g_top, g_bottom hold the values; set their x.array), both free to slide,
+    and one vertex of the bottom edge, the one nearest its middle, held in x against the rigid
+    translation. Returns (bcs, g_top, g_bottom, top facets)."""
+    from dolfinx import fem, mesh as dmesh
+
+    tol = 1e-9 * height
+    fdim = mesh.topology.dim - 1
+    top = dmesh.locate_entities_boundary(mesh, fdim, lambda x: np.isclose(x[1], height, atol=tol))
+    bottom = dmesh.locate_entities_boundary(mesh, fdim, lambda x: np.isclose(x[1], 0.0, atol=tol))
+    Vy, _ = V.sub(1).collapse()
+    g_top, g_bottom = fem.Function(Vy), fem.Function(Vy)
+    bcs = [fem.dirichletbc(g, fem.locate_dofs_topological((V.sub(1), Vy), fdim, f), V.sub(1))
+           for f, g in ((top, g_top), (bottom, g_bottom))]
+    xb = mesh.geometry.x
+    on_bottom = np.where(np.abs(xb[:, 1]) < tol)[0]
+    if len(on_bottom) == 0:
+        raise ValueError("the mesh has no vertex on the bottom edge y = 0")
+    pin = xb[on_bottom[np.argmin(np.abs(xb[on_bottom, 0] - 0.5 * width))]]
+    Vx, _ = V.sub(0).collapse()
+    pin_dofs = fem.locate_dofs_geometrical(
+        (V.sub(0), Vx), lambda x: np.isclose(x[0], pin[0], atol=tol) & np.isclose(x[1], pin[1],
+                                                                                    atol=tol))
+    bcs.append(fem.dirichletbc(fem.Function(Vx), pin_dofs, V.sub(0)))
+    return bcs, g_top, g_bottom, top
+
+
 def solve(mesh, E, nu, delta, width, height, plane="strain"):
     """P2 displacement for platen shortening delta (each side delta/2), free sliding. Returns a
     Solution with the nominal stress sigma_n = F / W (F the top reaction, compression positive)
@@ -189,29 +217,9 @@ def solve(mesh, E, nu, delta, width, height, plane="strain"):
     u, v = ufl.TrialFunction(V), ufl.TestFunction(V)
     a = ufl.inner(sig(u), eps(v)) * ufl.dx
     L = ufl.inner(fem.Constant(mesh, PETSc.ScalarType((0.0, 0.0))), v) * ufl.dx
-    tol = 1e-9 * height
+    bcs, g_top, g_bottom, top = platen_bcs(mesh, V, width, height)
+    g_top.x.array[:], g_bottom.x.array[:] = -0.5 * delta, 0.5 * delta
     fdim = mesh.topology.dim - 1
-    top = dmesh.locate_entities_boundary(mesh, fdim, lambda x: np.isclose(x[1], height, atol=tol))
-    bottom = dmesh.locate_entities_boundary(mesh, fdim, lambda x: np.isclose(x[1], 0.0, atol=tol))
-    Vy, _ = V.sub(1).collapse()
-    bcs = []
-    for facets, uy in ((top, -0.5 * delta), (bottom, 0.5 * delta)):
-        dofs = fem.locate_dofs_topological((V.sub(1), Vy), fdim, facets)
-        g = fem.Function(Vy)
-        g.x.array[:] = uy
-        bcs.append(fem.dirichletbc(g, dofs, V.sub(1)))
-    # One point of the bottom edge held in x: the vertex nearest its middle.
-    xb = mesh.geometry.x
-    on_bottom = np.where(np.abs(xb[:, 1]) < tol)[0]
-    if len(on_bottom) == 0:
-        raise ValueError("the mesh has no vertex on the bottom edge y = 0")
-    pin = xb[on_bottom[np.argmin(np.abs(xb[on_bottom, 0] - 0.5 * width))]]
-    Vx, _ = V.sub(0).collapse()
-    pin_dofs = fem.locate_dofs_geometrical(
-        (V.sub(0), Vx), lambda x: np.isclose(x[0], pin[0], atol=tol) & np.isclose(x[1], pin[1],
-                                                                                    atol=tol))
-    zero = fem.Function(Vx)
-    bcs.append(fem.dirichletbc(zero, pin_dofs, V.sub(0)))
     # A direct solve: MUMPS took 4.2 s where PETSc's own LU took 18.3 s (example 1's finest mesh,
     # 92,336 unknowns; one run each, a build beside both).
     problem = LinearProblem(a, L, bcs=bcs, petsc_options={

@@ -260,10 +260,6 @@ def run(a):
     ymin, ymax = x[:, 1].min(), x[:, 1].max()
     platen_type = 2 + 2 * len(slot_pairs)
     types[(x[:, 1] < ymin + delta) | (x[:, 1] > ymax - delta)] = platen_type
-    narrow = [w for _, _, w in slot_pairs if 0.99 * w <= 0]
-    if narrow:
-        print("peri_fracture: a slot of zero width", file=sys.stderr)
-        return 2
     dt = DT_SAFETY * stable_dt(x, c, volume, rho, delta)
     chunk = int(max(4, min(CHUNK_STEPS, CHUNK_SHORTENING * max_disp / (2 * a.platen_speed * dt))))
     nu_pd = 0.25
@@ -300,25 +296,10 @@ def run(a):
             f.write(f"{u:.9g},{s:.9g},{int(b)}\n")
     steps, dmg = read_damage_dumps(os.path.join(a.out, "damage.txt"), len(x))
     steps, dmg = steps[steps > 0], dmg[steps > 0]
-    failed = dmg >= DAMAGE_FAILED
-    first = np.where(failed.any(axis=0), failed.argmax(axis=0), -1)
-    fail_disp = np.where(first >= 0, steps[np.maximum(first, 0)] * dt * 2 * a.platen_speed,
-                         np.nan)
-    # cracks where sphrock's reports take them (reports/analysis.crack_frame): the last record
-    # with at most CRACK_FRACTION of the particles failed, else the first with any
-    frac = failed.mean(axis=1)
-    early = np.nonzero((frac > 0) & (frac <= analysis.CRACK_FRACTION))[0]
-    k_crack = early[-1] if len(early) else (int(np.argmax(frac > 0)) if frac.any() else -1)
-    crack = failed[k_crack].astype(float)
-    frame = {"x0": x, "damage": crack, "failure_displacement": fail_disp,
-             "failure_mode": crack}
-    cracks = runio.extract_cracks(a.build, frame, dx, a.out)
+    cracks = analysis.record_cracks(a.build, x, dmg >= DAMAGE_FAILED,
+                                    steps * dt * 2 * a.platen_speed, dx, a.out, 2 * delta)
     intact_rows = series[:, 2] <= FRAGMENTED * len(x)
     k_peak = int(np.argmax(np.where(intact_rows, series[:, 1], -np.inf)))
-    broken = np.nonzero(series[:, 2] > 0)[0]
-    first_sites = []
-    if (first >= 0).any():
-        first_sites = clusters(x[first == first[first >= 0].min()], 2 * delta)
     summary = {
         "case": outline["case"], "method": "peridynamics (LAMMPS PERI, pair peri/pmb)",
         "particles": int(len(x)), "spacing": dx, "horizon": delta, "micromodulus": c,
@@ -328,36 +309,13 @@ def run(a):
         "steps": int(round(series[-1, 0] / (2 * a.platen_speed * dt))), "platen_speed":
         a.platen_speed, "stop": stop, "peak_stress": float(series[k_peak, 1]),
         "peak_displacement": float(series[k_peak, 0]),
-        # the load that started the first crack: the last record before it (as sphrock's
-        # reports take it; a brittle crack runs through within one record, the load gone)
-        "first_crack_stress": float(series[max(broken[0] - 1, 0), 1]) if len(broken) else None,
-        "first_crack_displacement": float(series[max(broken[0] - 1, 0), 0]) if len(broken)
-        else None,
-        "first_crack_sites": first_sites, "cracks": len(cracks.get("cracks", [])),
-        "cracks_json": os.path.join(a.out, "cracks.json"),
-        "crack_displacement": float(steps[k_crack] * dt * 2 * a.platen_speed),
-        "crack_failed_fraction": float(frac[k_crack]),
+        **analysis.first_crack(series[:, 0], series[:, 1], series[:, 2]),
+        "cracks_json": os.path.join(a.out, "cracks.json"), **cracks,
         "apparent_modulus": apparent_modulus(series, H, E, nu_pd),
         "lammps_wall_s": wall, "wall_s": time.monotonic() - t_start, "ranks": a.np}
     with open(os.path.join(a.out, "summary.json"), "w") as f:
         json.dump(summary, f, indent=1)
     return 0
-
-
-def clusters(pts, gap):
-    """Centres of the groups of points closer than gap to one another (greedy, single link)."""
-    left, out = list(range(len(pts))), []
-    while left:
-        group, grow = [left.pop(0)], True
-        while grow:
-            grow = False
-            for k in left[:]:
-                if np.min(np.linalg.norm(pts[group] - pts[k], axis=1)) < gap:
-                    group.append(k)
-                    left.remove(k)
-                    grow = True
-        out.append(pts[group].mean(axis=0).tolist())
-    return out
 
 
 def apparent_modulus(series, H, E, nu):

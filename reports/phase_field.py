@@ -42,7 +42,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 if ROOT not in sys.path:
     sys.path.insert(0, ROOT)
 
-from reports import analysis, fem_elastic, peri_fracture, runio  # noqa: E402
+from reports import analysis, fem_elastic, runio  # noqa: E402
 
 D_CRACK = 0.95  # a vertex with d at least this is cracked
 D_TOL = 1e-3  # the staggered iterations stop when d changes by less than this (max norm)
@@ -91,22 +91,8 @@ def solve(outline, E, nu, G, ft, target, steps, h_over_l, log=print):
     degr = (1 - d_h) ** 2 + RESIDUAL_STIFFNESS
     a_u = degr * ufl.inner(sig(u), eps(v)) * ufl.dx
     L_u = ufl.inner(fem.Constant(msh, PETSc.ScalarType((0.0, 0.0))), v) * ufl.dx
-    tol = 1e-9 * H
+    bcs, g_top, g_bot, top = fem_elastic.platen_bcs(msh, V, W, H)
     fdim = msh.topology.dim - 1
-    top = dmesh.locate_entities_boundary(msh, fdim, lambda x: np.isclose(x[1], H, atol=tol))
-    bottom = dmesh.locate_entities_boundary(msh, fdim, lambda x: np.isclose(x[1], 0.0, atol=tol))
-    Vy, _ = V.sub(1).collapse()
-    g_top, g_bot = fem.Function(Vy), fem.Function(Vy)
-    bcs = [fem.dirichletbc(g, fem.locate_dofs_topological((V.sub(1), Vy), fdim, f), V.sub(1))
-           for f, g in ((top, g_top), (bottom, g_bot))]
-    xg = msh.geometry.x
-    on_bottom = np.where(np.abs(xg[:, 1]) < tol)[0]
-    pin = xg[on_bottom[np.argmin(np.abs(xg[on_bottom, 0] - 0.5 * W))]]
-    Vx, _ = V.sub(0).collapse()
-    pin_dofs = fem.locate_dofs_geometrical(
-        (V.sub(0), Vx), lambda x: np.isclose(x[0], pin[0], atol=tol) & np.isclose(x[1], pin[1],
-                                                                                    atol=tol))
-    bcs.append(fem.dirichletbc(fem.Function(Vx), pin_dofs, V.sub(0)))
     direct = {"ksp_type": "preonly", "pc_type": "lu", "pc_factor_mat_solver_type": "mumps"}
     u_problem = LinearProblem(a_u, L_u, bcs=bcs, u=u_h, petsc_options=direct)
     # the damage problem
@@ -195,36 +181,16 @@ def run(a):
         f.write("platen_displacement,mean_stress,cracked,iterations\n")
         for U, s, c, it in rows:
             f.write(f"{U:.9g},{s:.9g},{int(c)},{int(it)}\n")
-    cracked = res["d"] >= D_CRACK
-    frac = cracked.mean(axis=1)
-    early = np.nonzero((frac > 0) & (frac <= analysis.CRACK_FRACTION))[0]
-    k_crack = early[-1] if len(early) else (int(np.argmax(frac > 0)) if frac.any() else -1)
-    first = np.where(cracked.any(axis=0), cracked.argmax(axis=0), -1)
-    fail_disp = np.where(first >= 0, rows[np.maximum(first, 0), 0], np.nan)
-    crack = cracked[k_crack].astype(float)
-    frame = {"x0": res["points"], "damage": crack, "failure_displacement": fail_disp,
-             "failure_mode": crack}
-    cracks = runio.extract_cracks(a.build, frame, res["h"], a.out)
+    cracks = analysis.record_cracks(a.build, res["points"], res["d"] >= D_CRACK, rows[:, 0],
+                                    res["h"], a.out, 2 * res["ell"])
     k_peak = int(np.argmax(rows[:, 1]))
-    broken = np.nonzero(rows[:, 2] > 0)[0]
-    sites = []
-    if (first >= 0).any():
-        sites = peri_fracture.clusters(res["points"][first == first[first >= 0].min()],
-                                       2 * res["ell"])
     summary = {
         "case": outline["case"], "method": "phase field (DOLFINx, AT2, spectral split)",
         "elements": res["cells"], "dofs": res["dofs"], "length_scale": res["ell"],
         "mesh_size": res["h"], "steps": len(rows), "iterations": int(rows[:, 3].sum()),
         "peak_stress": float(rows[k_peak, 1]), "peak_displacement": float(rows[k_peak, 0]),
-        # the load that started the first crack: the last record before it (as sphrock's
-        # reports take it; a brittle crack runs through within one record, the load gone)
-        "first_crack_stress": float(rows[max(broken[0] - 1, 0), 1]) if len(broken) else None,
-        "first_crack_displacement": float(rows[max(broken[0] - 1, 0), 0]) if len(broken)
-        else None,
-        "first_crack_sites": sites, "cracks": len(cracks.get("cracks", [])),
-        "cracks_json": os.path.join(a.out, "cracks.json"),
-        "crack_displacement": float(rows[k_crack, 0]),
-        "crack_failed_fraction": float(frac[k_crack]),
+        **analysis.first_crack(rows[:, 0], rows[:, 1], rows[:, 2]),
+        "cracks_json": os.path.join(a.out, "cracks.json"), **cracks,
         "apparent_modulus": float(rows[0, 1] * outline["height"] /
                                   (E / (1 - nu * nu) * rows[0, 0])),
         "wall_s": time.monotonic() - t0}
