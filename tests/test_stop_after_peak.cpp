@@ -1,7 +1,8 @@
 // loading.stop_below_peak_fraction end to end with `sphrock run`, on a coarse example 1 (292
 // particles) compressed fast enough to fail within 0.2 mm: with the key the run ends (exit 0,
 // status ok, a message saying why) soon after the force peak, with the same peak as the run to
-// the target; without it the run goes to the target; a value outside [0, 1) is refused as bad
+// the target, and writes the state where it stopped as one frame more (its output frame lay
+// beyond the stop); without it the run goes to the target; a value outside [0, 1) is refused as bad
 // input naming the key, with nothing written.
 #include <gtest/gtest.h>
 
@@ -61,6 +62,14 @@ TEST(StopAfterPeak, EndsSoonAfterThePeakWithTheSamePeak) {
   // Where it stopped, the mean platen force is below half the peak.
   const double f = 0.5 * (number(stopped, "force_top") + number(stopped, "force_bottom"));
   EXPECT_LT(f, 0.5 * number(stopped, "peak_force")) << stopped;
+  // Its frame at 0.2 mm never came: the state where it stopped is written as one frame more.
+  EXPECT_EQ(number(stopped, "frames"), 2) << stopped;
+  EXPECT_TRUE(fs::is_regular_file(kBase / "stopped" / "frames" / "frame_0001.vtu"));
+  const std::string pvd = slurp(kBase / "stopped" / "frames.pvd");
+  const auto at = pvd.rfind("timestep=\"");
+  ASSERT_NE(at, std::string::npos) << pvd;
+  EXPECT_NEAR(std::stod(pvd.substr(at + 10)), number(stopped, "platen_displacement"), 1e-12) << pvd;
+  EXPECT_EQ(number(full, "frames"), 2) << full;  // frame 0 and the one at 0.2 mm
 }
 
 TEST(StopAfterPeak, FractionOutsideZeroToOneIsBadInput) {

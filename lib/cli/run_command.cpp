@@ -239,6 +239,14 @@ class RunOutput {
     }
   }
   void finish(const StepReport& last) { series_->write(last); }  // the last step's row
+  // A run that a stop rule ended before the last of output.frames: one frame more, of the state
+  // where it stopped, so that the failures since the last frame are on record.
+  void stopped_early(const Simulation& sim, const StepReport& last) {
+    if (next_frame_ >= out_.frames.size()) return;
+    if (!frames_at_.empty() && frames_at_.back() >= last.platen_displacement) return;
+    frame(sim, last.platen_displacement);
+    next_frame_ = out_.frames.size();
+  }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
  private:
@@ -360,6 +368,7 @@ void run_with_observers(const CommandOptions& o, PreparedRun& run, RunOutput& ou
     throw;
   }
   out.finish(track.last);
+  if (!run.sim->finished()) out.stopped_early(*run.sim, track.last);  // stop_below_peak_fraction
   progress.finish(track.last);
   std::error_code ec;
   fs::remove(checkpoint.path(), ec);  // the run is complete: nothing to resume

@@ -357,7 +357,8 @@ std::vector<KeySpec> make_schema() {
   add(number(ld, "stop_below_peak_fraction", "-", CFG(stop_below_peak_fraction),
              Range::closed_open(0, 1),
              "end the run (ok) once, after the first failure, the mean platen force has fallen "
-             "below this fraction of its peak; 0 = off (run to target_displacement)"));
+             "below this fraction of its peak, writing the state there as one more frame when "
+             "output.frames has frames left; 0 = off (run to target_displacement)"));
 
   // [output]
   const char* out = "output";
