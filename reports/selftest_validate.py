@@ -4,8 +4,9 @@ disc at 2.5 mm) under both damage rules. The run must end with exit 0 and write 
 validate.json; each rule must have the two uniaxial records (both PASS: the intact specimen
 reaches the UCS and its modulus even when coarse), the three disc records, the first failure at
 the disc's centre and the failed set along the loaded diameter (PASS: a coarse disc still splits
-there), and the flawed records beside the laboratory ratio; the report must list what is not
-reproduced.
+there), the flawed records beside the laboratory ratio, the 45 deg slot's first crack judged,
+the hole's four records (the hole at spacing 2.5 mm) and both runs' cracks in validate.json; the
+report must have the crack and hole sections and list what is not reproduced.
 
     /usr/bin/python3 -m reports.selftest_validate --build build      (from the repository root)
 """
@@ -56,9 +57,19 @@ def main(argv=None):
             flaw = [x for x in recs if x["check"] == "single_flaw_45deg"]
             check(any(x["quantity"] == "peak over intact" and x["reference"] == 0.753
                       for x in flaw), f"{rule}: the 45 deg slot beside the laboratory 0.753")
+            first = [x for x in flaw if x["kind"] == "holds"]
+            check(len(first) == 1 and first[0]["quantity"].startswith("first crack"),
+                  f"{rule}: the 45 deg slot's first crack judged ({first})")
+            hole = {x["quantity"]: x for x in recs if x["check"] == "hole"}
+            check(len(hole) == 4, f"{rule}: four hole records ({list(hole)})")
+            check(f"slot_45/{rule}" in res["cracks"] and f"hole/{rule}" in res["cracks"],
+                  f"{rule}: the cracks of the slot and the hole in validate.json "
+                  f"({list(res['cracks'])})")
         with open(os.path.join(out, "report.md")) as f:
             md = f.read()
         for part in ("## Judged records", "## The Brazilian disc",
+                     "## Crack types and order: the flawed specimens",
+                     "## The hole: where the rock around it cracks first",
                      "## What is not reproduced or not measured", "Quick mode"):
             check(part in md, f"the report has '{part}'")
         check(os.path.getsize(os.path.join(out, "index.html")) > 1000, "index.html written")

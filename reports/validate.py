@@ -12,7 +12,11 @@ both damage rules (issue 16). It runs, measures and judges:
 3. Flawed specimens (reports.strength's slots at five angles): peak over intact against the
    sandstone series of validation/data/single_flaw_strength.csv, and the stress of the first
    failure over the peak (info: no laboratory value could be read).
-4. What is not reproduced or not measured is listed in the report, not hidden.
+4. The crack types and their order in the flawed runs (reports.crack_types): the first crack
+   judged against the laboratory description, a tensile wing crack from the flaw.
+5. The hole (cases/validation/hole.toml): the first failure tensile at the roof or floor, at an
+   applied stress within 20 % of Kirsch's estimate f_t; the side walls failing later.
+6. What is not reproduced or not measured is listed in the report, not hidden.
 
     /usr/bin/python3 -m reports.validate --build build [--rules stress_free,crack_band]
         [--skip-run] [--quick] [--threads 2] [--out reports/validate] [--runs runs/validate]
@@ -23,7 +27,9 @@ quantity, rule, measured, reference, tolerance, unit, verdict, source) and the s
 own report under OUT/strength/. The flawed and intact runs use 2e-8 m per platen per step, four
 times Ren et al.'s rate, to stay under 30 minutes on 2 cores (docs/validation.md). --quick is the
 self-test's coarse mode: it checks the pipeline, not the values. Exit status 0 when every run
-finished and was measured (a FAIL verdict is a result, reported, not an error), 1 otherwise.
+finished and was measured (a FAIL verdict is a result, reported, not an error; so is a run that
+stopped in a numerical failure, exit 3, measured up to its stop, its status in the report), 1
+otherwise.
 """
 import argparse
 import csv
@@ -34,7 +40,7 @@ import sys
 
 import numpy as np
 
-from reports import analysis, runio, strength
+from reports import analysis, crack_types, runio, strength
 from reports.document import Document
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -47,15 +53,33 @@ RATE_SET = "loading.displacement_per_step=2e-8"
 DISC_SETS = ["loading.target_displacement=1.2e-4", "loading.stop_below_peak_fraction=0.5",
              "output.frames=[" + ", ".join(f"{5e-6 * k:.6g}" for k in range(1, 25)) + "]"]
 DISC_QUICK_SETS = ["specimen.spacing=2.5e-3", "loading.displacement_per_step=1.25e-7"]
+HOLE_CASE = os.path.join(ROOT, "cases", "validation", "hole.toml")
+HOLE_QUICK_SETS = ["specimen.spacing=2.5e-3", "loading.displacement_per_step=1.25e-7",
+                   "output.frames=[1e-4, 2e-4, 3e-4]"]
+# The applied stress at the first roof or floor crack within 20 % of Kirsch's estimate, the
+# tensile strength over the roof's factor (set here before the first measurement: the issue asks
+# for "near"; the finite-width plate moves the roof's factor by a few per cent, the free hole
+# edge of Ren et al.'s method by about 7 %, docs/compare.md).
+ROOF_TOL = 0.20
+KIRSCH_ROOF = 1.0  # roof tension over the remote compression, infinite plate
+KIRSCH_SIDE = 3.0  # side-wall compression over the remote compression, infinite plate
+# Laboratory series that describe the first cracks of one open flaw as tensile wing cracks
+# (qualitative: validation/data/crack_types.csv).
+WING_SOURCE = ("Wong & Einstein 2009 (tensile wing cracks are the primary cracks); sandstone "
+               "discs, Adv Civ Eng 2019 9816067 Table 2 (wing cracks from the tips, 15-90 deg): "
+               "qualitative, validation/data/crack_types.csv")
 TENSILE_TOL = 0.10  # the Brazilian tensile strength within 10 % of the input (issue 16)
 CENTRE_TOL = 0.10   # the first failure within this fraction of D from the centre (set here)
 AXIS_TOL = 10.0     # the crack within 10 deg of the loaded diameter (issue 16)
 LAB_SOURCE = "validation/data/single_flaw_strength.csv"
 
 
-def record(rule, check, quantity, measured, reference, tol, unit, kind, source):
-    """One judged or info record; kind: relative, absolute, at_most, info."""
-    if measured is None or (isinstance(measured, float) and not math.isfinite(measured)):
+def record(rule, check, quantity, measured, reference, tol, unit, kind, source, detail=""):
+    """One judged or info record; kind: relative, absolute, at_most, holds (a statement: measured
+    1 or 0, what was seen in detail), info."""
+    if kind == "info":
+        verdict = "info"
+    elif measured is None or (isinstance(measured, float) and not math.isfinite(measured)):
         verdict = "not measured"
     elif kind == "relative":
         verdict = "PASS" if abs(measured / reference - 1.0) <= tol else "FAIL"
@@ -63,11 +87,13 @@ def record(rule, check, quantity, measured, reference, tol, unit, kind, source):
         verdict = "PASS" if abs(measured - reference) <= tol else "FAIL"
     elif kind == "at_most":
         verdict = "PASS" if measured <= tol else "FAIL"
+    elif kind == "holds":  # measured: 1 when the statement holds, 0 when not
+        verdict = "PASS" if measured == 1 else "FAIL"
     else:
         verdict = "info"
     return {"rule": rule, "check": check, "quantity": quantity, "measured": measured,
             "reference": reference, "tolerance": tol, "unit": unit, "kind": kind,
-            "verdict": verdict, "source": source}
+            "verdict": verdict, "source": source, "detail": detail}
 
 
 # ---------------------------------------------------------------- the Brazilian disc
@@ -164,20 +190,99 @@ def strength_records(rule, res, lab):
     return out
 
 
+# ---------------------------------------------------------------- crack types and their order
+def crack_records(rule, name, res):
+    """The flawed run's first crack against the laboratory description: a tensile wing crack
+    from the flaw, toward the load axis; the order of the rest is reported, not judged."""
+    angle = float(name.split("_", 1)[1])
+    check = f"single_flaw_{angle:g}deg"
+    cracks = res["cracks"]
+    if not cracks:
+        return [record(rule, check, "first crack: a tensile wing crack from the flaw", None, None,
+                       None, "-", "holds", WING_SOURCE, "no crack in the frame")]
+    first = cracks[0]
+    seen = (f"{first['class']}: {first['mechanism']}, from the {first['origin']}, "
+            f"{first['from_load_axis']:.0f} deg from the load axis, at "
+            f"{first['start_over_peak']:.2f} of the peak")
+    return [record(rule, check, "first crack: a tensile wing crack from the flaw",
+                   1 if first["class"] == "wing" else 0, None, None, "-", "holds", WING_SOURCE,
+                   seen)]
+
+
+def hole_records(rule, res, mat):
+    """The hole, from the first failures within 3 spacings of its surface in the last frame
+    (crack_types.hole_sectors): the first at the roof or floor and tensile, at an applied stress
+    near Kirsch's estimate f_t / KIRSCH_ROOF; the side walls later (their start against UCS /
+    KIRSCH_SIDE, info)."""
+    sec = res["hole_sectors"][0]
+    roof, side = sec["roof/floor"], sec["side wall"]
+    ft = float(mat["tensile_strength"])
+    ucs_mc = strength.ucs(float(mat["cohesion"]), float(mat["friction_angle"]))
+    src = "Kirsch: roof tension = the applied compression (infinite plate)"
+    end = f"no side-wall failure up to the last frame, {res['final_displacement'] * 1e3:.3g} mm"
+    first_roof = None if roof is None else int(
+        roof["first_mode"] == "tensile" and (side is None or roof["start"] < side["start"]))
+    return [
+        record(rule, "hole", "first failure: tensile, at the roof or floor", first_roof, None,
+               None, "-", "holds", "issue 16; " + src,
+               "no failure at the hole" if roof is None else
+               f"roof/floor {roof['first_mode']} at {roof['start'] * 1e3:.4f} mm "
+               f"({roof['start_stress'] / 1e6:.3g} MPa applied)"),
+        record(rule, "hole", "applied stress at the first roof/floor failure",
+               None if roof is None else roof["start_stress"], ft / KIRSCH_ROOF, ROOF_TOL, "Pa",
+               "relative", src + f"; f_t = {ft / 1e6:g} MPa (tolerance set here)"),
+        record(rule, "hole", "side walls fail after the roof/floor",
+               None if roof is None else int(side is not None and side["start"] > roof["start"]),
+               None, None, "-", "holds", "issue 16",
+               end if side is None else
+               f"side wall from {side['start'] * 1e3:.4f} mm ({side['start_stress'] / 1e6:.3g} "
+               f"MPa applied), first {side['first_mode']}; {side['failed']} failed, "
+               f"{100 * side['tensile_share']:.0f} % tensile"),
+        record(rule, "hole", "applied stress at the first side-wall failure",
+               None if side is None else side["start_stress"], ucs_mc / KIRSCH_SIDE, None, "Pa",
+               "info", "UCS / 3 (Kirsch, infinite plate; Mohr-Coulomb UCS of the input)"),
+    ]
+
+
+def crack_section(doc, a, title, runs):
+    """Per run: its cracks in order, beside the crack map."""
+    doc.h(title)
+    doc.p("Cracks by reports.crack_types: connected failed particles in the last frame with at "
+          "most 10 % failed, in the order of their first failure; the class names are sphrock's "
+          "(docs/validation.md). Symmetric specimens give their cracks in pairs.")
+    for (rule, name), res in runs.items():
+        png = f"cracks_{name}_{rule}.png"
+        crack_types.draw_map(res, os.path.join(a.out, png), f"{name}, {rule}")
+        doc.h(f"{name}, {rule}: frame at {res['frame_displacement'] * 1e3:.3g} mm "
+              f"({100 * res['failed_fraction']:.1f} % failed)", 3)
+        doc.table(["order", "class", "origin", "mechanism (tensile share)", "from load axis",
+                   "start [mm]", "applied [MPa]", "over peak", "particles"],
+                  [[k, c["class"], c["origin"], f"{c['mechanism']} ({100 * c['tensile_share']:.0f} %)",
+                    f"{c['from_load_axis']:.0f} deg", f"{c['start'] * 1e3:.4f}",
+                    f"{c['start_stress'] / 1e6:.3g}", f"{c['start_over_peak']:.2f}",
+                    c["particles"]] for k, c in enumerate(res["cracks"], 1)])
+        for sec in res.get("hole_sectors", []):
+            doc.table(["sector (last frame, " f"{res['final_displacement'] * 1e3:.3g} mm)",
+                       "first failure [mm]", "applied [MPa]", "its mode", "failed", "tensile"],
+                      [[k, "-", "-", "-", 0, "-"] if v is None else
+                       [k, f"{v['start'] * 1e3:.4f}", f"{v['start_stress'] / 1e6:.3g}",
+                        v["first_mode"], v["failed"], f"{100 * v['tensile_share']:.0f} %"]
+                       for k, v in sec.items()])
+        doc.figure(png, f"crack map: {name}, {rule}")
+
+
 NOT_REPRODUCED = [
-    "The order and type of cracks (tensile wing cracks first, then secondary, shear and "
-    "anti-wing cracks, classified as in Wong & Einstein 2009): no classifier is built; the "
-    "seven types are in validation/data/crack_types.csv, qualitative.",
-    "The wing cracks' initiation at the tips and their path toward the load axis: measured for "
-    "example 1 by reports/initiation.py in `make cases`, not here.",
-    "The hole: tensile cracks at roof and floor at an applied stress near the Kirsch estimate, "
-    "side-wall failure later: not built.",
+    "The crack types are sphrock's classes on Wong & Einstein's two axes (geometry, mechanism): "
+    "their seven type definitions were not in the text read, so only the first crack is judged "
+    "(a tensile wing crack from the flaw, as the laboratory series describe); the order of the "
+    "others is reported, not judged.",
     "The crack-initiation stress over the peak of flawed specimens: measured (info), but no "
     "laboratory value could be read (validation/data/SOURCES.md).",
     "The Brazilian disc's flattened-disc correction (Wang et al. 2004) could not be read in a "
     "source: 2P/(pi D), the line-load formula, is judged as it is.",
-    "The loading rate: the strength runs use 4 times Ren et al.'s; reports/rate_study.py, which "
-    "would show that this is quasi-static, has not been run.",
+    "The loading rate: the strength runs use 4 times Ren et al.'s; reports/rate_study.py "
+    "measures what halving it changes (example 1, crack_band; docs/validation.md, 'Loading "
+    "rate'), not rerun here.",
 ]
 
 
@@ -189,7 +294,7 @@ def fmt(v, unit):
     return f"{v:.3g} {unit}".strip() if unit != "-" else f"{v:.3g}"
 
 
-def report(a, rules, records, discs, problems):
+def report(a, rules, records, discs, problems, flawed, holes):
     doc = Document("sphrock: validation against laboratory tests (make validate)")
     doc.p("Generated by `make validate` (reports.validate). Every number was measured from the "
           f"run directories under {a.runs}; both damage rules side by side. Flawed and intact "
@@ -211,8 +316,12 @@ def report(a, rules, records, discs, problems):
     doc.h("Judged records")
     doc.table(["rule", "check", "quantity", "measured", "reference", "tolerance", "verdict",
                "source"],
-              [[r["rule"], r["check"], r["quantity"], fmt(r["measured"], r["unit"]),
+              [[r["rule"], r["check"], r["quantity"],
+                ("yes" if r["measured"] == 1 else "n/a" if r["measured"] is None else "no")
+                + (f" ({r['detail']})" if r.get("detail") else "")
+                if r["kind"] == "holds" else fmt(r["measured"], r["unit"]),
                 fmt(r["reference"], r["unit"]),
+                "-" if r["kind"] == "holds" else
                 f"{100 * r['tolerance']:g} %" if r["kind"] == "relative" else
                 f"<= {r['tolerance']:g}" + ("" if r["unit"] == "-" else f" {r['unit']}"),
                 r["verdict"], r["source"]]
@@ -220,7 +329,10 @@ def report(a, rules, records, discs, problems):
     doc.h("Flawed specimens against the laboratory series")
     info = [r for r in records if r["verdict"] == "info"]
     doc.table(["rule", "check", "quantity", "measured", "laboratory", "source"],
-              [[r["rule"], r["check"], r["quantity"], fmt(r["measured"], r["unit"]),
+              [[r["rule"], r["check"], r["quantity"],
+                ("yes" if r["measured"] == 1 else "n/a" if r["measured"] is None else "no")
+                + (f" ({r['detail']})" if r.get("detail") else "")
+                if r["kind"] == "holds" else fmt(r["measured"], r["unit"]),
                 fmt(r["reference"], r["unit"]), r["source"]] for r in info])
     for name in ("strength_angle.png", "strength_stress_free.png", "strength_crack_band.png"):
         if os.path.exists(os.path.join(a.out, "strength", name)):
@@ -235,6 +347,8 @@ def report(a, rules, records, discs, problems):
                 "n/a" if m["axis_from_load_deg"] is None else
                 f"{m['axis_from_load_deg']:.1f} deg ({m['failed_at_axis']} failed)"]
                for rule, m in discs.items()])
+    crack_section(doc, a, "Crack types and order: the flawed specimens", flawed)
+    crack_section(doc, a, "The hole: where the rock around it cracks first", holes)
     doc.h("What is not reproduced or not measured")
     doc.bullets(NOT_REPRODUCED)
     return doc
@@ -282,7 +396,10 @@ def main(argv=None):
             sets = (DISC_QUICK_SETS if a.quick else DISC_SETS) + [f"material.damage_rule={rule}"]
             r = analysis.run_case(a.build, DISC_CASE, rundir, sets, a.threads, timeout=3600)
             print(f"brazilian_disc/{rule}: rc {r['rc']}, {r['wall_s']:.1f} s", flush=True)
-            if r["rc"] != 0:
+            # Exit 3, a numerical failure, is a result: the run stops with the message in its
+            # summary and keeps what it wrote; the records come from the steps before, and the
+            # disc table shows the status.
+            if r["rc"] not in (0, 3):
                 problems.append(f"brazilian_disc/{rule}: sphrock run exited {r['rc']}: "
                                 f"{r['stderr'][-400:]}")
         try:
@@ -290,9 +407,45 @@ def main(argv=None):
             records += disc_records(rule, discs[rule])
         except (runio.RunError, OSError, KeyError, ValueError) as e:
             problems.append(f"brazilian_disc/{rule}: measurement failed: {e}")
-    report(a, rules, records, discs, problems).write(a.out)
+    # 3 (continued): the crack types of the flawed runs.
+    flawed = {}
+    sroot = a.strength_runs or os.path.join(a.runs, "strength")
+    for rule in rules:
+        for name in sorted(sres.get(rule, {})):
+            if name == "intact":
+                continue
+            try:
+                res = crack_types.classify_run(os.path.join(sroot, rule, name))
+            except (runio.RunError, OSError, KeyError, ValueError) as e:
+                problems.append(f"{name}/{rule}: crack classification failed: {e}")
+                continue
+            flawed[(rule, name)] = res
+            records += crack_records(rule, name, res)
+    # 4: the hole.
+    holes = {}
+    for rule in rules:
+        rundir = os.path.join(a.runs, "hole", rule)
+        if not a.skip_run:
+            sets = (HOLE_QUICK_SETS if a.quick else [RATE_SET]) + [f"material.damage_rule={rule}"]
+            r = analysis.run_case(a.build, HOLE_CASE, rundir, sets, a.threads, timeout=3600)
+            print(f"hole/{rule}: rc {r['rc']}, {r['wall_s']:.1f} s", flush=True)
+            if r["rc"] not in (0, 3):
+                problems.append(f"hole/{rule}: sphrock run exited {r['rc']}: {r['stderr'][-400:]}")
+        try:
+            holes[(rule, "hole")] = crack_types.classify_run(rundir)
+            records += hole_records(rule, holes[(rule, "hole")],
+                                    runio.read_config(rundir)["material"])
+        except (runio.RunError, OSError, KeyError, ValueError) as e:
+            problems.append(f"hole/{rule}: measurement failed: {e}")
+    report(a, rules, records, discs, problems, flawed, holes).write(a.out)
     with open(os.path.join(a.out, "validate.json"), "w") as f:
+        cracks = {f"{name}/{rule}": {"frame_displacement": r["frame_displacement"],
+                                     "failed_fraction": r["failed_fraction"],
+                                     "cracks": crack_types.public(r["cracks"]),
+                                     "hole_sectors": r["hole_sectors"]}
+                  for (rule, name), r in {**flawed, **holes}.items()}
         json.dump({"quick": a.quick, "rules": rules, "records": records, "discs": discs,
+                   "cracks": cracks,
                    "problems": problems, "not_reproduced": NOT_REPRODUCED}, f, indent=1,
                   default=str)
     judged = [r for r in records if r["verdict"] != "info"]
