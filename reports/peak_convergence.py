@@ -4,7 +4,7 @@ independent of the particle size (the fracture issue's target: a change of at mo
 Ren et al.'s stress_free rule, a switch without a fracture energy, need not.
 
 Run:    /usr/bin/python3 -m reports.peak_convergence --build build
-Shows:  reports/peak_convergence/{index.html,report.md,peak_convergence.json}: per rule and
+Shows:  reports/peak_convergence/{index.html,report.md,metrics.json}: per rule and
         resolution the particles, the peak mean stress (peak force / W), its displacement and
         the first damage, and the change of the peak from 11k to 20k particles.
 The runs load at 2e-8 m per platen per step (four times the case's 5e-9 m) up to 0.3 mm, where
@@ -89,7 +89,7 @@ def main(argv=None):
         doc.h("Problems")
         doc.bullets(problems)
     doc.write(a.out)
-    runio.write_metrics(os.path.join(a.out, "peak_convergence.json"),
+    runio.write_metrics(a.out,
                         {"runs": out, "problems": problems, "step": a.step, "to": a.to})
     print("peak convergence: " + ("target met" if met and not problems else "target NOT met"))
     return 0 if met and not problems else 1

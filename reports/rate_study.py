@@ -6,7 +6,7 @@ reports/peak_convergence.py loads with (2e-8 m per platen per step, four times t
 before the peak.
 
 Run:    /usr/bin/python3 -m reports.rate_study --build build [--rule crack_band]
-Shows:  reports/rate_study/{index.html,report.md,rate_study.json}: the peak force and its
+Shows:  reports/rate_study/{index.html,report.md,metrics.json}: the peak force and its
         displacement per rate, the change against the base rate, and the normalised Hausdorff
         distance (over the width W) between each run's crack paths and the base run's. The
         targets (the fracture issue's): peak within 3 %, paths within 0.05 W.
@@ -91,7 +91,7 @@ def main(argv=None):
         doc.h("Problems")
         doc.bullets(problems)
     doc.write(a.out)
-    runio.write_metrics(os.path.join(a.out, "rate_study.json"),
+    runio.write_metrics(a.out,
                         {"rule": a.rule, "runs": results, "problems": problems})
     met = bool(verdicts) and all(verdicts) and not problems
     print(f"rate study ({a.rule}): " + ("targets met" if met else "targets NOT met"))
