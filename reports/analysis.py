@@ -164,20 +164,40 @@ def crack_frame(frames, final):
     return cands[0] if cands else (frames[-1][0], final, 0.0)
 
 
+def components(pts, link):
+    """Labels of the connected sets of points closer than link (union-find on a cell grid): the
+    label of a set is its smallest point index."""
+    pts = np.asarray(pts, dtype=float)
+    parent = np.arange(len(pts))
+
+    def find(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    cells = {}
+    for i, key in enumerate(map(tuple, np.floor(pts / link).astype(int))):
+        cells.setdefault(key, []).append(i)
+    for (cx, cy), members in cells.items():
+        near = np.array([j for ox in (-1, 0, 1) for oy in (-1, 0, 1)
+                         for j in cells.get((cx + ox, cy + oy), [])])
+        for i in members:
+            for j in near[np.linalg.norm(pts[near] - pts[i], axis=1) < link]:
+                ri, rj = find(i), find(int(j))
+                if ri != rj:
+                    parent[max(ri, rj)] = min(ri, rj)
+    return np.array([find(i) for i in range(len(pts))], dtype=int)
+
+
 def clusters(pts, gap):
-    """Centres of the groups of points closer than gap to one another (greedy, single link)."""
-    left, out = list(range(len(pts))), []
-    while left:
-        group, grow = [left.pop(0)], True
-        while grow:
-            grow = False
-            for k in left[:]:
-                if np.min(np.linalg.norm(pts[group] - pts[k], axis=1)) < gap:
-                    group.append(k)
-                    left.remove(k)
-                    grow = True
-        out.append(pts[group].mean(axis=0).tolist())
-    return out
+    """Centres of the groups of points closer than gap to one another (single link), in the
+    order of each group's first point."""
+    pts = np.asarray(pts, dtype=float)
+    if not len(pts):
+        return []
+    labels = components(pts, gap)
+    return [pts[labels == lab].mean(axis=0).tolist() for lab in np.unique(labels)]
 
 
 def first_crack(shortening, stress, cracked_count):

@@ -28,9 +28,10 @@ the cracks of both tips into one) except within TIP_ZONE spacings of a tip. Per 
 
 Run:    /usr/bin/python3 -m reports.crack_types RUNDIR [RUNDIR ...]
 Shows:  per run the frame used and a table of its cracks in order; make validate calls
-        classify() on its flawed and hole runs.
+        classify_run() on its flawed and hole runs and report_section() for its report.
 """
 import math
+import os
 import sys
 
 import numpy as np
@@ -46,33 +47,6 @@ MECHANISM_SHARE = 0.8
 WING_AXIS = 30.0   # deg from the load axis
 COPLANAR = 20.0    # deg from the flaw's axis
 SECTOR = 30.0      # deg around the hole's vertical / horizontal axes
-
-
-def components(pts, link):
-    """Labels of the connected sets of points closer than link (union-find on a cell grid)."""
-    n = len(pts)
-    parent = np.arange(n)
-
-    def find(i):
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
-
-    cells = {}
-    keys = np.floor(pts / link).astype(int)
-    for i, (cx, cy) in enumerate(keys):
-        cells.setdefault((cx, cy), []).append(i)
-    for (cx, cy), members in cells.items():
-        near = [j for dx in (-1, 0, 1) for dy in (-1, 0, 1) for j in cells.get((cx + dx, cy + dy), [])]
-        near = np.array(near)
-        for i in members:
-            close = near[np.linalg.norm(pts[near] - pts[i], axis=1) < link]
-            for j in close:
-                ri, rj = find(i), find(int(j))
-                if ri != rj:
-                    parent[max(ri, rj)] = min(ri, rj)
-    return np.array([find(i) for i in range(n)])
 
 
 def _origin(p, flaws, dx, width, height):
@@ -98,9 +72,7 @@ def _origin(p, flaws, dx, width, height):
 
 
 def _class(origin, mechanism, from_axis, flaw_axis_from_load):
-    if origin == "roof/floor":
-        return "roof/floor " + mechanism
-    if origin in ("side wall", "hole boundary"):
+    if origin in ("roof/floor", "side wall", "hole boundary"):
         return f"{origin} {mechanism}"
     if origin == "tip":
         if mechanism == "tensile":
@@ -135,7 +107,7 @@ def classify(frame, flaws, dx, width, height):
     idx = np.nonzero(keep)[0]
     if not len(idx):
         return []
-    labels = components(x0[idx], LINK * dx)
+    labels = analysis.components(x0[idx], LINK * dx)
     axes = []
     for fl in flaws:
         if fl.get("type", "slot") == "slot":
@@ -239,6 +211,35 @@ def draw_map(result, path, title):
     fig.tight_layout()
     fig.savefig(path, dpi=130)
     plt.close(fig)
+
+
+def report_section(doc, out, title, runs):
+    """A report section (reports.document): per run of runs {(rule, name): classify_run()}
+    its cracks in order and its hole sectors, beside its crack map (written to out)."""
+    doc.h(title)
+    doc.p("Cracks by reports.crack_types: connected failed particles in the last frame with at "
+          "most 10 % failed, in the order of their first failure; the class names are sphrock's "
+          "(docs/validation.md). Symmetric specimens give their cracks in pairs.")
+    for (rule, name), res in runs.items():
+        png = f"cracks_{name}_{rule}.png"
+        draw_map(res, os.path.join(out, png), f"{name}, {rule}")
+        doc.h(f"{name}, {rule}: frame at {res['frame_displacement'] * 1e3:.3g} mm "
+              f"({100 * res['failed_fraction']:.1f} % failed)", 3)
+        doc.table(["order", "class", "origin", "mechanism (tensile share)", "from load axis",
+                   "start [mm]", "applied [MPa]", "over peak", "particles"],
+                  [[k, c["class"], c["origin"],
+                    f"{c['mechanism']} ({100 * c['tensile_share']:.0f} %)",
+                    f"{c['from_load_axis']:.0f} deg", f"{c['start'] * 1e3:.4f}",
+                    f"{c['start_stress'] / 1e6:.3g}", f"{c['start_over_peak']:.2f}",
+                    c["particles"]] for k, c in enumerate(res["cracks"], 1)])
+        for sec in res.get("hole_sectors", []):
+            doc.table([f"sector (last frame, {res['final_displacement'] * 1e3:.3g} mm)",
+                       "first failure [mm]", "applied [MPa]", "its mode", "failed", "tensile"],
+                      [[k, "-", "-", "-", 0, "-"] if v is None else
+                       [k, f"{v['start'] * 1e3:.4f}", f"{v['start_stress'] / 1e6:.3g}",
+                        v["first_mode"], v["failed"], f"{100 * v['tensile_share']:.0f} %"]
+                       for k, v in sec.items()])
+        doc.figure(png, f"crack map: {name}, {rule}")
 
 
 def classify_run(rundir):

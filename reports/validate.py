@@ -244,33 +244,6 @@ def hole_records(rule, res, mat):
     ]
 
 
-def crack_section(doc, a, title, runs):
-    """Per run: its cracks in order, beside the crack map."""
-    doc.h(title)
-    doc.p("Cracks by reports.crack_types: connected failed particles in the last frame with at "
-          "most 10 % failed, in the order of their first failure; the class names are sphrock's "
-          "(docs/validation.md). Symmetric specimens give their cracks in pairs.")
-    for (rule, name), res in runs.items():
-        png = f"cracks_{name}_{rule}.png"
-        crack_types.draw_map(res, os.path.join(a.out, png), f"{name}, {rule}")
-        doc.h(f"{name}, {rule}: frame at {res['frame_displacement'] * 1e3:.3g} mm "
-              f"({100 * res['failed_fraction']:.1f} % failed)", 3)
-        doc.table(["order", "class", "origin", "mechanism (tensile share)", "from load axis",
-                   "start [mm]", "applied [MPa]", "over peak", "particles"],
-                  [[k, c["class"], c["origin"], f"{c['mechanism']} ({100 * c['tensile_share']:.0f} %)",
-                    f"{c['from_load_axis']:.0f} deg", f"{c['start'] * 1e3:.4f}",
-                    f"{c['start_stress'] / 1e6:.3g}", f"{c['start_over_peak']:.2f}",
-                    c["particles"]] for k, c in enumerate(res["cracks"], 1)])
-        for sec in res.get("hole_sectors", []):
-            doc.table(["sector (last frame, " f"{res['final_displacement'] * 1e3:.3g} mm)",
-                       "first failure [mm]", "applied [MPa]", "its mode", "failed", "tensile"],
-                      [[k, "-", "-", "-", 0, "-"] if v is None else
-                       [k, f"{v['start'] * 1e3:.4f}", f"{v['start_stress'] / 1e6:.3g}",
-                        v["first_mode"], v["failed"], f"{100 * v['tensile_share']:.0f} %"]
-                       for k, v in sec.items()])
-        doc.figure(png, f"crack map: {name}, {rule}")
-
-
 NOT_REPRODUCED = [
     "The crack types are sphrock's classes on Wong & Einstein's two axes (geometry, mechanism): "
     "their seven type definitions were not in the text read, so only the first crack is judged "
@@ -347,8 +320,10 @@ def report(a, rules, records, discs, problems, flawed, holes):
                 "n/a" if m["axis_from_load_deg"] is None else
                 f"{m['axis_from_load_deg']:.1f} deg ({m['failed_at_axis']} failed)"]
                for rule, m in discs.items()])
-    crack_section(doc, a, "Crack types and order: the flawed specimens", flawed)
-    crack_section(doc, a, "The hole: where the rock around it cracks first", holes)
+    crack_types.report_section(doc, a.out, "Crack types and order: the flawed specimens",
+                               flawed)
+    crack_types.report_section(doc, a.out, "The hole: where the rock around it cracks first",
+                               holes)
     doc.h("What is not reproduced or not measured")
     doc.bullets(NOT_REPRODUCED)
     return doc
