@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -162,13 +163,16 @@ TEST(Solver, HourglassStiffnessIgnoresAffineDisplacementAndRestoresOddEvenRows) 
   // Numerics::hourglass_stiffness (physics/hourglass_*.hpp: a central spring on the pair
   // displacement that the displacement gradients do not explain). Particles displaced from x0 with
   // no stress and no velocity: an affine displacement (stretch, shear and a rotation) gets no force
-  // from it; rows displaced alternately up and down get pushed back, and only with it.
-  auto first_velocity = [](bool affine, double gamma) {
+  // from it; rows displaced alternately up and down get pushed back, and only with it. The spring
+  // softens with the material: with every particle half intact (D = 0.5, damage itself off) each
+  // pair carries D_i D_j = 1/4 of it, so that it cannot bridge an opened crack.
+  auto first_velocity = [](bool affine, double gamma, double intact = 1.0) {
     sphrock::Setup s = block(12, 12);
     s.numerics.correction_cap = 10.0;
     s.numerics.alpha = s.numerics.beta = 0.0;
     s.numerics.artificial_stress = false;
     s.numerics.hourglass_stiffness = gamma;
+    std::fill(s.particles.D.begin(), s.particles.D.end(), intact);
     Mat2 A;
     A << 0.02, 0.01, -0.015, -0.01;
     for (std::size_t i = 0; i < s.particles.size(); ++i) {
@@ -197,6 +201,9 @@ TEST(Solver, HourglassStiffnessIgnoresAffineDisplacementAndRestoresOddEvenRows) 
   std::size_t back = 0;
   for (double v : oe.second) back += v < 0.0;
   EXPECT_GT(back, oe.second.size() * 9 / 10) << "odd-even rows not pushed back";
+  const auto half = first_velocity(false, 10.0, 0.5);
+  for (std::size_t i = 0; i < oe.second.size(); ++i)
+    EXPECT_NEAR(half.second[i], 0.25 * oe.second[i], 1e-9 * oe.first) << "particle " << i;
 }
 
 TEST(Solver, StepsAreTheSameWithOneAndTwoThreads) {

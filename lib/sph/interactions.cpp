@@ -304,9 +304,11 @@ void momentum_energy(const PairInputs& in, const NeighborList& nl, const PairPar
     const double pi =
         monaghan_viscosity(vij.dot(xij), p.h, p.c, inv_den, inv_rhobar, p.alpha, p.beta);
     Vec2 t = -pi * g;
+    // The hourglass terms are part of the material's stiffness and damping and soften with it,
+    // under every rule: weighted by the intact fractions D_i D_j (w under stress_free), so that
+    // they neither bridge an opened crack nor act through a failed particle.
     if (hourglass && ki == Kind::Real && kj == Kind::Real)
-      t += w * hourglass_term(i, j, xij, vij, r2, g, inv_den,
-                              inv_rhobar);  // failed particles pass none of it either
+      t += (acc.D * in.D[j]) * hourglass_term(i, j, xij, vij, r2, g, inv_den, inv_rhobar);
     if (p.art_stress) {
       const Mat2 Rij = acc.R + in.R[j];  // zero unless i or j is in tension
       if (Rij != Mat2::Zero()) t += (w * fn) * (Rij * g);

@@ -43,10 +43,10 @@
 // when Numerics::hourglass > 0 (off by default: not in Ren et al.'s method); it reads pass A's L.
 // With Numerics::hourglass_stiffness > 0 the pair term also holds the non-affine stiffness of
 // physics/hourglass_*.hpp (divided by rho_i rho_j), which reads pass A's displacement gradients H;
-// its work enters de like the viscosity's. Both hourglass terms are weighted by w_ij (damage) and
-// act between real particles only; H leaves the platens' mirror particles out, so next to a platen
-// it is not exact for affine displacement (the hourglass stiffness is meant for bodies without
-// platens, such as the oscillating plate).
+// its work enters de like the viscosity's. Both hourglass terms are weighted by D_i D_j (the
+// intact fractions, under every damage rule) and act between real particles only; H leaves the
+// platens' mirror particles out, so next to a platen it is not exact for affine displacement (the
+// hourglass stiffness is meant for bodies without platens, such as the oscillating plate).
 #pragma once
 
 #include "core/particles.hpp"
