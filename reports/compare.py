@@ -8,6 +8,7 @@ sphrock's two damage rules, by peridynamics (LAMMPS PERI) and by phase field (DO
     /usr/bin/python3 -m reports.compare --build build [--only example4_circular_hole,...]
         [--sph-spacings 2,1.5,1] [--sph-cases PREFIX,...] [--jobs N] [--threads N] [--no-sph]
         [--no-fracture] [--no-elastic] [--reuse] [--elastic-from OLD/compare.json]
+        [--peri-layers 7]
         [--out reports/compare]
 
 The elastic SPH runs go --jobs at a time (default: the machine's cores), each with --threads
@@ -142,6 +143,9 @@ def parse_args(argv):
                          "OUT/compare.json is rewritten)")
     ap.add_argument("--reuse", action="store_true",
                     help="keep fracture runs that finished before (summary.json status ok)")
+    ap.add_argument("--peri-layers", type=int, default=1,
+                    help="the peridynamics as a periodic slab of N layers (7 at delta = 3 dx; "
+                         "default 1: one layer, about 40 times cheaper)")
     return ap.parse_args(argv)
 
 
@@ -182,7 +186,8 @@ def main(argv=None):
     if not a.no_fracture:
         only = [n for n in cases if n in compare_fracture.FRACTURE_CASES]
         fracture, fp = compare_fracture.study(a.build, a.out, a.runs, only, threads=threads,
-                                              reuse=a.reuse, jobs=jobs)
+                                              reuse=a.reuse, jobs=jobs,
+                                              peri_layers=a.peri_layers)
         problems += fp
     wall = time.monotonic() - t0
     report(a, results, problems, wall, fracture, plate).write(a.out)

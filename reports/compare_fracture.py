@@ -4,7 +4,7 @@ fracture in DOLFINx (reports/phase_field.py), side by side.
 
     /usr/bin/python3 -m reports.compare_fracture --build build [--only intact,slot_45]
         [--rules stress_free,crack_band] [--jobs N] [--threads N] [--reuse]
-        [--out reports/compare] [--runs runs/compare]
+        [--peri-layers 7] [--out reports/compare] [--runs runs/compare]
 
 The specimens go --jobs at a time (default: the machine's cores), each specimen's runs in turn,
 sphrock's with --threads OpenMP threads (default: the cores over --jobs).
@@ -26,6 +26,8 @@ reports/analysis.crack_frame) and the wall time. Between every pair of methods: 
 distance of the crack sets over W (crack_extract hausdorff). A figure per specimen overlays the
 paths. Writes OUT/fracture.json and OUT/fracture_<case>.png; reports.compare puts the tables in
 its report. --reuse keeps a run whose summary.json says it finished (status ok).
+`--peri-layers N` runs the peridynamics as a periodic slab of N layers (peri_fracture
+--layers; make compare keeps one layer, about 40 times cheaper: docs/compare.md).
 """
 import argparse
 import concurrent.futures
@@ -119,9 +121,11 @@ def method_run(module, method, build, case, rundir, reuse, options):
     return s
 
 
-def peri_run(build, case, rundir, platen_speed, max_displacement, reuse, spacing=None):
+def peri_run(build, case, rundir, platen_speed, max_displacement, reuse, spacing=None,
+             layers=1):
     options = ["--platen-speed", repr(platen_speed), "--max-displacement",
-               repr(max_displacement)] + (["--spacing", repr(spacing)] if spacing else [])
+               repr(max_displacement), "--layers", str(layers)] + (
+                   ["--spacing", repr(spacing)] if spacing else [])
     return method_run("peri_fracture", "peridynamics", build, case, rundir, reuse, options)
 
 
@@ -170,7 +174,7 @@ def overlay_figure(out, name, methods):
 
 
 def one_specimen(build, name, case, runs, rules, threads, reuse, quick_sets, peri_spacing_factor,
-                 pf_h_over_l, have_peri, have_pf, log):
+                 pf_h_over_l, have_peri, have_pf, log, peri_layers=1):
     """One specimen by every method, in turn (the peridynamic and phase-field runs take the
     platen speed and the end of loading from the first sphrock run): (result, problems)."""
     r = {"case": case, "methods": {}}
@@ -192,7 +196,7 @@ def one_specimen(build, name, case, runs, rules, threads, reuse, quick_sets, per
             spacing = sph["spacing"] * peri_spacing_factor
         try:
             m = peri_run(build, case, os.path.join(runs, name, "fracture_peridynamics"),
-                         speed, sph["target"] if sph else TARGET, reuse, spacing)
+                         speed, sph["target"] if sph else TARGET, reuse, spacing, peri_layers)
             m["width"], m["height"] = (sph["width"], sph["height"]) if sph else (0.05, 0.1)
             r["methods"]["peridynamics"] = m
             log(f"{name} peridynamics: peak {m['peak_stress'] / 1e6:.3g} MPa, "
@@ -224,7 +228,7 @@ def one_specimen(build, name, case, runs, rules, threads, reuse, quick_sets, per
 
 
 def study(build, out, runs, only=(), rules=RULES, threads=2, reuse=False, quick_sets=(),
-          peri_spacing_factor=None, pf_h_over_l=PF_H_OVER_L, log=print, jobs=1):
+          peri_spacing_factor=None, pf_h_over_l=PF_H_OVER_L, log=print, jobs=1, peri_layers=1):
     """Every specimen by every method: ({case: {"methods": {...}, "hausdorff": {...}}},
     problems). `jobs` specimens at once, each run with `threads` OpenMP threads (sphrock)."""
     cases = {n: c for n, c in FRACTURE_CASES.items() if not only or n in only}
@@ -239,7 +243,7 @@ def study(build, out, runs, only=(), rules=RULES, threads=2, reuse=False, quick_
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
         futures = {name: pool.submit(one_specimen, build, name, case, runs, rules, threads,
                                      reuse, quick_sets, peri_spacing_factor, pf_h_over_l,
-                                     have_peri, have_pf, log)
+                                     have_peri, have_pf, log, peri_layers)
                    for name, case in cases.items()}
         for name, fut in futures.items():  # in the specimens' order, whichever ends first
             results[name], p = fut.result()
@@ -263,6 +267,10 @@ def _mpa(v):
 def report_sections(doc, fracture):
     """The fracture table, the cost per method, the Hausdorff distances and the overlays, into
     reports.compare's Document."""
+    layers = sorted({r["methods"]["peridynamics"].get("layers", 1) for r in fracture.values()
+                     if "peridynamics" in r["methods"]})
+    slab = ("one layer, bonds in the plane" if layers in ([], [1]) else
+            "a periodic slab of " + " / ".join(map(str, layers)) + " layer(s), the 3D material")
     doc.h("Fracture: sphrock's two damage rules, peridynamics (LAMMPS PERI) and phase field "
           "(DOLFINx)")
     doc.p("The same lattice, material and platen speed; 2e-8 m per platen per step (four times "
@@ -270,9 +278,9 @@ def report_sections(doc, fracture):
           "last record before the first cracked point (sphrock: a failed particle; "
           "peridynamics: a particle that lost 35 % of its bonds; phase field: d >= 0.95). "
           "Peridynamics is bond-based "
-          "(pair peri/pmb, nu = 1/4, horizon 3 dx, critical stretch from G_f); the phase field is "
-          "AT2 with the spectral split and a history field, l = 27 E G_f / (256 f_t^2) "
-          "(docs/compare.md).")
+          f"(pair peri/pmb, nu = 1/4, horizon 3 dx, critical stretch from G_f; {slab}); the "
+          "phase field is AT2 with the spectral split and a history field, l = 27 E G_f / (256 "
+          "f_t^2) (docs/compare.md).")
     rows = []
     for name, r in fracture.items():
         for m, v in r["methods"].items():
@@ -327,6 +335,8 @@ def parse_args(argv):
     ap.add_argument("--threads", type=int, default=0,
                     help="OpenMP threads of each sphrock run (default: the cores over --jobs)")
     ap.add_argument("--reuse", action="store_true")
+    ap.add_argument("--peri-layers", type=int, default=1,
+                    help="the peridynamics as a periodic slab of N layers (default 1: one layer)")
     return ap.parse_args(argv)
 
 
@@ -343,7 +353,8 @@ def main(argv=None):
     jobs = a.jobs or cores
     results, problems = study(a.build, a.out, a.runs, only,
                               [r for r in a.rules.split(",") if r],
-                              a.threads or max(1, cores // jobs), a.reuse, jobs=jobs)
+                              a.threads or max(1, cores // jobs), a.reuse, jobs=jobs,
+                              peri_layers=a.peri_layers)
     with open(os.path.join(a.out, "fracture.json"), "w") as f:
         json.dump({"results": results, "problems": problems}, f, indent=1, default=str)
     for p in problems:
