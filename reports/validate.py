@@ -21,6 +21,7 @@ both damage rules (issue 16). It runs, measures and judges:
     /usr/bin/python3 -m reports.validate --build build [--rules stress_free,crack_band]
         [--skip-run] [--quick] [--threads 2] [--out reports/validate] [--runs runs/validate]
         [--strength-runs runs/strength --skip-strength-run]   (reuse make strength's runs)
+        [--set KEY=VALUE ...]                                   (a case key for every run)
 
 Writes OUT/report.md, OUT/index.html (reports.document), OUT/validate.json (the records: check,
 quantity, rule, measured, reference, tolerance, unit, verdict, source) and the strength table's
@@ -278,6 +279,9 @@ def report(a, rules, records, discs, problems, flawed, holes):
     if a.quick:
         doc.p("**Quick mode** (--quick): coarse runs of the self-test; not the validation's "
               "values.")
+    if a.set:
+        doc.p("**Overrides for every run** (--set): " + ", ".join(f"`{kv}`" for kv in a.set)
+              + ". Not the cases' own settings: compare with a report without them.")
     judged = [r for r in records if r["verdict"] in ("PASS", "FAIL", "not measured")]
     doc.h("Summary")
     doc.table(["rule", "passed", "failed", "not measured"],
@@ -346,6 +350,9 @@ def main(argv=None):
                     help="measure the existing strength runs (e.g. make strength's, with "
                          "--strength-runs runs/strength), run the disc")
     ap.add_argument("--quick", action="store_true", help="coarse and fast: the self-test")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="a case key for every run (e.g. numerics.artificial_stress=false); "
+                         "the report lists them")
     a = ap.parse_args(argv)
     rules = [r.strip() for r in a.rules.split(",") if r.strip()]
     os.makedirs(a.out, exist_ok=True)
@@ -356,6 +363,8 @@ def main(argv=None):
              os.path.join(a.out, "strength"), "--rules", ",".join(rules), "--threads",
              str(a.threads)]
     sargs += ["--quick", "--only", "intact,slot_45"] if a.quick else ["--set", RATE_SET]
+    for kv in a.set:
+        sargs += ["--set", kv]
     if a.skip_run or a.skip_strength_run:
         sargs.append("--skip-run")
     if strength.main(sargs) != 0:
@@ -370,7 +379,8 @@ def main(argv=None):
     for rule in rules:
         rundir = os.path.join(a.runs, "brazilian_disc", rule)
         if not a.skip_run:
-            sets = (DISC_QUICK_SETS if a.quick else DISC_SETS) + [f"material.damage_rule={rule}"]
+            sets = ((DISC_QUICK_SETS if a.quick else DISC_SETS) + list(a.set)
+                    + [f"material.damage_rule={rule}"])
             r = analysis.run_case(a.build, DISC_CASE, rundir, sets, a.threads, timeout=3600)
             print(f"brazilian_disc/{rule}: rc {r['rc']}, {r['wall_s']:.1f} s", flush=True)
             # Exit 3, a numerical failure, is a result: the run stops with the message in its
@@ -403,7 +413,8 @@ def main(argv=None):
     for rule in rules:
         rundir = os.path.join(a.runs, "hole", rule)
         if not a.skip_run:
-            sets = (HOLE_QUICK_SETS if a.quick else [RATE_SET]) + [f"material.damage_rule={rule}"]
+            sets = ((HOLE_QUICK_SETS if a.quick else [RATE_SET]) + list(a.set)
+                    + [f"material.damage_rule={rule}"])
             r = analysis.run_case(a.build, HOLE_CASE, rundir, sets, a.threads, timeout=3600)
             print(f"hole/{rule}: rc {r['rc']}, {r['wall_s']:.1f} s", flush=True)
             if r["rc"] not in (0, 3):
