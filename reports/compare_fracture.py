@@ -195,8 +195,10 @@ def one_specimen(build, name, case, runs, rules, threads, reuse, quick_sets, per
         if peri_spacing_factor and sph:
             spacing = sph["spacing"] * peri_spacing_factor
         try:
-            m = peri_run(build, case, os.path.join(runs, name, "fracture_peridynamics"),
-                         speed, sph["target"] if sph else TARGET, reuse, spacing, peri_layers)
+            # a slab runs in its own directory, so that --reuse never takes a layer for a slab
+            pdir = "fracture_peridynamics" + (f"_{peri_layers}_layers" if peri_layers > 1 else "")
+            m = peri_run(build, case, os.path.join(runs, name, pdir), speed,
+                         sph["target"] if sph else TARGET, reuse, spacing, peri_layers)
             m["width"], m["height"] = (sph["width"], sph["height"]) if sph else (0.05, 0.1)
             r["methods"]["peridynamics"] = m
             log(f"{name} peridynamics: peak {m['peak_stress'] / 1e6:.3g} MPa, "

@@ -296,20 +296,19 @@ def run(a):
         correction = lattice_correction(dx, delta, dim=3)
         c = micromodulus_3d(E, delta) * correction
         s0 = critical_stretch_3d(G, E, delta)
+        # the stable step from the slab's fullest family: a sphere of the cubic lattice
+        n = int(math.ceil(delta / dx))
+        family = dx * np.stack(np.meshgrid(*[np.arange(-n, n + 1)] * 3), axis=-1).reshape(-1, 3)
     else:
         correction = lattice_correction(dx, delta)
         c = micromodulus(E, thickness, delta) * correction
         s0 = critical_stretch(G, E, delta)
+        family = x
     types, slot_pairs = slot_types(x, outline.get("flaws", []), delta)
     ymin, ymax = x[:, 1].min(), x[:, 1].max()
     platen_type = 2 + 2 * len(slot_pairs)
     types[(x[:, 1] < ymin + delta) | (x[:, 1] > ymax - delta)] = platen_type
-    if layers > 1:  # the fullest family of the slab: a sphere of the cubic lattice
-        n = int(math.ceil(delta / dx))
-        g = dx * np.stack(np.meshgrid(*[np.arange(-n, n + 1)] * 3), axis=-1).reshape(-1, 3)
-        dt = DT_SAFETY * stable_dt(g, c, volume, rho, delta)
-    else:
-        dt = DT_SAFETY * stable_dt(x, c, volume, rho, delta)
+    dt = DT_SAFETY * stable_dt(family, c, volume, rho, delta)
     chunk = int(max(4, min(CHUNK_STEPS, CHUNK_SHORTENING * max_disp / (2 * a.platen_speed * dt))))
     nu_pd = 0.25
     rate = 2 * a.platen_speed / (ymax - ymin)
