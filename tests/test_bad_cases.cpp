@@ -97,6 +97,8 @@ TEST(BadCases, BadOverridesAndCommandLines) {
        "numerics.kernal: unknown key (did you mean 'kernel'?)"},
       {"run '" + good + "' --set cfl=0.2", "the key needs its section"},
       {"run '" + good + "' --set flaws[3].width=0.001", "the case has no flaws[3]"},
+      {"run '" + good + "' --set flaws[0].width=0.001",
+       "the case has no flaws[0] (flaws are numbered from 1; the case has 1)"},
       {"run '" + good + "' --max-particles 1000", "above --max-particles 1000"},
       {"run '" + good + "' --threads 0", "--threads"},
       {"run", "case is required"},

@@ -59,7 +59,9 @@ void apply_override(toml::table& root, const std::string& item) {
     const long idx = std::strtol(sect.c_str() + br + 1, nullptr, 10);
     auto* a = root[arr].as_array();
     if (!a || idx < 1 || std::size_t(idx) > a->size() || !(*a)[std::size_t(idx - 1)].is_table())
-      throw CaseError("--set " + item + ": the case has no " + sect);
+      throw CaseError("--set " + item + ": the case has no " + sect + " (" + arr +
+                      " are numbered from 1; the case has " + std::to_string(a ? a->size() : 0) +
+                      ")");
     t = (*a)[std::size_t(idx - 1)].as_table();
   } else {
     if (!root.contains(sect)) root.insert(sect, toml::table{});
