@@ -5,6 +5,7 @@ Ren et al.'s stress_free rule, a switch without a fracture energy, need not.
 
 Run:    /usr/bin/python3 -m reports.peak_convergence --build build
         [--resolutions 5k,11k,20k,31k] [--same-step] [--set material.shear_fracture_energy=50]
+        [--shifts 4]
 Shows:  reports/peak_convergence/{index.html,report.md,metrics.json}: per rule and
         resolution the particles, the peak mean stress (peak force / W), its displacement and
         the first damage; the change of the peak between neighbouring resolutions (judged from
@@ -19,6 +20,10 @@ then loaded faster (0.18 / 0.26 / 0.35 / 0.44 m/s at 5k / 11k / 20k / 31k), whic
 peak (docs/verification.md); reports/rate_study.py measures what the rate changes. A run
 stopped after the specimen has come apart (a particle leaving its bounds, exit 3) keeps its
 peak: the summary's peak comes from the steps before the stop.
+--shifts N runs every resolution N times with the flaw moved by 0, 1/N, ... of the spacing
+along x. Which lattice points fall inside the slot depends on where it sits on the lattice
+(example 1's 1.2 mm slot is cut 0.93 or 1.40 mm wide at 11k particles), and the peak with it;
+the mean over the shifts separates the particle size from that placement.
 """
 import os
 import sys
@@ -83,8 +88,67 @@ def parse_args(argv):
     ap.add_argument("--same-step", action="store_true",
                     help="the same displacement per step at every resolution (a finer run then "
                          "moves its platens faster) instead of the same platen speed")
+    ap.add_argument("--shifts", type=int, default=1,
+                    help="runs per resolution, the flaw moved by 0, 1/N, ... (N-1)/N of the "
+                         "spacing along x; the peak of a resolution is their mean")
     ap.add_argument("--skip-run", action="store_true")
     return ap.parse_args(argv)
+
+
+def shifted_flaw(build, tag, k, n, extra_sets):
+    """The --set that moves the case's flaw by k/n of the spacing along x (none for k = 0)."""
+    if k == 0:
+        return []
+    case, case_sets = CASES[tag]
+    try:
+        return runio.shifted_flaw(runio.resolved_config(build, case, list(case_sets) +
+                                                        list(extra_sets)), k / n)
+    except runio.RunError as e:
+        sys.exit(f"--shifts: {e}")
+
+
+def run_dir(runs, rule, tag, k, n):
+    return os.path.join(runs, rule, tag if k == 0 else f"{tag}_x{k / n:g}")
+
+
+def run_one(a, rule, tag, k, n, problems):
+    """One run of the study (made unless --skip-run) and its record, or None."""
+    case, case_sets = CASES[tag]
+    rundir = run_dir(a.runs, rule, tag, k, n)
+    name = f"{rule} {tag}" + (f" shifted {k / n:g} dx" if k else "")
+    step = step_for(a.build, tag, a.step, a.same_step, a.set)
+    sets = [f"material.damage_rule={rule}", f"loading.displacement_per_step={step!r}",
+            f"loading.target_displacement={a.to!r}", "output.frames=[]"]
+    sets += case_sets + a.set + shifted_flaw(a.build, tag, k, n, a.set)
+    if not a.skip_run:
+        r = analysis.run_case(a.build, case, rundir, sets, a.threads)
+        print(f"{name}: rc {r['rc']}, {r['wall_s']:.1f} s", flush=True)
+        if r["rc"] not in (0, 3):
+            problems.append(f"{name}: exit {r['rc']}: {r['stderr'][-300:]}")
+    try:
+        s = runio.read_summary(rundir)
+    except Exception as e:  # noqa: BLE001 - reported, not fatal
+        problems.append(f"{name}: no summary: {e}")
+        return None
+    flaw = runio.read_config(rundir).get("derived", {}).get("flaws", [{}])[0]
+    rec = {"shift": k / n, "particles": s["particles"],
+           "peak_mean_stress": s["peak_force"] / WIDTH,
+           "peak_displacement": s["peak_force_displacement"],
+           "first_damage_displacement": s.get("first_damage_displacement"),
+           "displacement_per_step": step, "platen_speed": step / s["dt"],
+           "flaw_effective_width": flaw.get("effective_width"),
+           "flaw_effective_length": flaw.get("effective_length"),
+           "status": s["status"], "message": s.get("message", "")}
+    try:
+        ser = runio.read_series(rundir)
+        rec["curve"] = {"u": ser["platen_displacement"], "f": ser["force_top"]}
+    except Exception as e:  # noqa: BLE001 - reported, not fatal
+        problems.append(f"{name}: no series: {e}")
+    return rec
+
+
+def mm(x, fmt=".3f"):
+    return "-" if x is None else format(x * 1e3, fmt)
 
 
 def main(argv=None):
@@ -93,44 +157,38 @@ def main(argv=None):
     unknown = [t for t in tags if t not in CASES]
     if unknown:
         sys.exit(f"--resolutions: unknown {', '.join(unknown)} (known: {', '.join(CASES)})")
+    if a.shifts < 1:
+        sys.exit(f"--shifts: {a.shifts}: must be at least 1")
+    n = a.shifts
     os.makedirs(a.out, exist_ok=True)
     out, rows, curve_rows, problems, met, was_judged = {}, [], [], [], True, False
     for rule in a.rules.split(","):
-        peaks, curves = {}, {}
+        peaks, curves, errors = {}, {}, {}
         for tag in tags:
-            case, case_sets = CASES[tag]
-            rundir = os.path.join(a.runs, rule, tag)
-            step = step_for(a.build, tag, a.step, a.same_step, a.set)
-            sets = [f"material.damage_rule={rule}", f"loading.displacement_per_step={step!r}",
-                    f"loading.target_displacement={a.to!r}", "output.frames=[]"]
-            sets += case_sets + a.set
-            if not a.skip_run:
-                r = analysis.run_case(a.build, case, rundir, sets, a.threads)
-                print(f"{rule} {tag}: rc {r['rc']}, {r['wall_s']:.1f} s", flush=True)
-                if r["rc"] not in (0, 3):
-                    problems.append(f"{rule} {tag}: exit {r['rc']}: {r['stderr'][-300:]}")
-            try:
-                s = runio.read_summary(rundir)
-            except Exception as e:  # noqa: BLE001 - reported, not fatal
-                problems.append(f"{rule} {tag}: no summary: {e}")
+            recs = [r for r in (run_one(a, rule, tag, k, n, problems) for k in range(n)) if r]
+            for rec in recs:
+                rows.append([rule, tag, f"{rec['shift']:g}", rec["particles"],
+                             mm(rec["flaw_effective_width"]), f"{rec['platen_speed']:.4f}",
+                             f"{rec['peak_mean_stress'] / 1e6:.3f}",
+                             mm(rec["peak_displacement"], ".4f"),
+                             mm(rec["first_damage_displacement"], ".4f"), rec["status"]])
+            if not recs:
                 continue
-            peak = s["peak_force"] / WIDTH
-            peaks[tag] = peak
-            try:
-                ser = runio.read_series(rundir)
-                curves[tag] = {"u": ser["platen_displacement"], "f": ser["force_top"]}
-            except Exception as e:  # noqa: BLE001 - reported, not fatal
-                problems.append(f"{rule} {tag}: no series: {e}")
-            out.setdefault(rule, {})[tag] = {
-                "particles": s["particles"], "peak_mean_stress": peak,
-                "peak_displacement": s["peak_force_displacement"],
-                "first_damage_displacement": s.get("first_damage_displacement"),
-                "displacement_per_step": step, "platen_speed": step / s["dt"],
-                "status": s["status"], "message": s.get("message", "")}
-            rows.append([rule, tag, s["particles"], f"{step / s['dt']:.4f}", f"{peak / 1e6:.3f}",
-                         f"{s['peak_force_displacement'] * 1e3:.4f}",
-                         "-" if s.get("first_damage_displacement") is None
-                         else f"{s['first_damage_displacement'] * 1e3:.4f}", s["status"]])
+            if recs[0]["shift"] == 0 and "curve" in recs[0]:
+                curves[tag] = recs[0]["curve"]
+            runs = [{k: v for k, v in r.items() if k != "curve"} for r in recs]
+            values = np.array([r["peak_mean_stress"] for r in recs])
+            peaks[tag] = float(values.mean())
+            entry = dict(runs[0]) if n == 1 else {"shifts": runs}
+            entry["peak_mean_stress"] = peaks[tag]
+            if len(recs) > 1:
+                entry["peak_spread"] = float((values.max() - values.min()) / values.mean())
+                errors[tag] = float(values.std(ddof=1) / np.sqrt(len(values)))
+                entry["peak_standard_error"] = errors[tag]
+                rows.append([rule, f"{tag} mean of {len(recs)}", "", "", "", "",
+                             f"{peaks[tag] / 1e6:.3f} +- {errors[tag] / 1e6:.3f}", "", "",
+                             f"range {100 * entry['peak_spread']:.2f} % of the mean"])
+            out.setdefault(rule, {})[tag] = entry
         done = [t for t in tags if t in peaks]
         for coarse, fine in zip(done, done[1:]):
             change = abs(peaks[fine] - peaks[coarse]) / peaks[coarse]
@@ -141,8 +199,14 @@ def main(argv=None):
             out[rule][f"change_{coarse}_{fine}"] = change
             ok = change <= TARGET
             met = met and (ok or not judged)
-            rows.append([rule, f"change {coarse} to {fine}", "", "", f"{100 * change:.2f} %", "",
-                         "", ("met" if ok else "not met") if judged else "reported"])
+            error = ""
+            if coarse in errors and fine in errors:  # the standard error of the change
+                e = float(np.hypot(errors[coarse], errors[fine]) / peaks[coarse])
+                out[rule][f"change_{coarse}_{fine}_standard_error"] = e
+                error = f" +- {100 * e:.2f} %"
+            rows.append([rule, f"change {coarse} to {fine}", "", "", "", "",
+                         f"{100 * change:.2f} %{error}", "", "",
+                         ("met" if ok else "not met") if judged else "reported"])
             if coarse in curves and fine in curves:
                 cc = curve_change(curves[coarse], curves[fine])
                 out[rule][f"curve_change_{coarse}_{fine}"] = cc
@@ -155,12 +219,18 @@ def main(argv=None):
     doc.p(f"Loading: {loading}, to {a.to * 1e3:g} mm; peak mean stress = "
           f"peak force / W. Target (crack_band): the peak changes by at most "
           f"{100 * TARGET:g} % from about 11k to 20k particles."
-          + (f" Case keys set for every run: {', '.join(a.set)}." if a.set else ""))
-    doc.table(["rule", "resolution", "particles", "platen speed [m/s]", "peak [MPa]", "at [mm]",
-               "first damage [mm]", "status / target"], rows)
+          + (f" Case keys set for every run: {', '.join(a.set)}." if a.set else "")
+          + (f" Each resolution ran {n} times, the flaw moved by 0 to {(n - 1) / n:g} of the "
+             "spacing along x, which changes the particles the flaw removes (its width as cut); "
+             "a resolution's peak is the mean of its runs (+- its standard error), and the "
+             "change between resolutions is that of the means (+- the standard error of the "
+             "difference, over the coarser mean)." if n > 1 else ""))
+    doc.table(["rule", "resolution", "flaw shift [dx]", "particles", "flaw width as cut [mm]",
+               "platen speed [m/s]", "peak [MPa]", "at [mm]", "first damage [mm]",
+               "status / target"], rows)
     if curve_rows:
-        doc.p("Before the peak: the finer run's force over the coarser run's, less 1, at "
-              "fractions of the coarser run's peak displacement (reported, not judged).")
+        doc.p("Before the peak: the finer run's force over the coarser run's (unshifted), less "
+              "1, at fractions of the coarser run's peak displacement (reported, not judged).")
         doc.table(["rule", "resolutions"] + [f"{q:g} u_peak" for q in CURVE_AT], curve_rows)
     if problems:
         doc.h("Problems")
@@ -168,7 +238,7 @@ def main(argv=None):
     doc.write(a.out)
     runio.write_metrics(a.out,
                         {"runs": out, "problems": problems, "step": a.step, "to": a.to,
-                         "same_step": a.same_step, "sets": a.set})
+                         "same_step": a.same_step, "sets": a.set, "shifts": n})
     if not was_judged and not problems:  # e.g. --resolutions 5k,31k: no verdict to give
         print("peak convergence: target not judged (it needs crack_band at 11k and 20k)")
         return 0

@@ -9,7 +9,8 @@ cracks still grow stably (`--crack-at` sets another displacement). `--base-step 
 Ren et al.'s, at 5,000 particles) as this study did before 2026-12-21.
 
 Run:    /usr/bin/python3 -m reports.rate_study --build build [--rule crack_band]
-        [--base-step 2e-8 --spacing 1e-3]
+        [--base-step 2e-8 --spacing 1e-3] [--set numerics.artificial_stress=false]
+        [--flaw-shift 0.25]
 Shows:  reports/rate_study/{index.html,report.md,metrics.json}: the peak force and its
         displacement per rate, the platen speed, the change against the base rate, and the
         normalised Hausdorff distance (over the width W) between each run's crack paths and the
@@ -62,6 +63,10 @@ def parse_args(argv):
     ap.add_argument("--crack-at", type=float, default=None,
                     help="platen displacement [m] where the crack paths are compared (default: "
                          f"{CRACK_FRACTION:g} x the base run's peak displacement)")
+    ap.add_argument("--flaw-shift", type=float, default=0.0,
+                    help="move the flaw by this fraction of the spacing along x in every run "
+                         "(which lattice points it removes changes the peak by several per "
+                         "cent: docs/verification.md)")
     ap.add_argument("--skip-run", action="store_true", help="measure existing run directories")
     return ap.parse_args(argv)
 
@@ -76,6 +81,10 @@ def main(argv=None):
         config = runio.resolved_config(a.build, a.case, common)
     except runio.RunError as e:
         sys.exit(str(e))
+    try:
+        common += runio.shifted_flaw(config, a.flaw_shift)
+    except runio.RunError as e:
+        sys.exit(f"--flaw-shift: {e}")
     base_step = a.base_step or float(config["loading"]["displacement_per_step"])
     spacing = runio.spacing(config)
     frames = [FRAME_EVERY * k for k in range(1, int(round(a.to / FRAME_EVERY)) + 1)]
@@ -139,7 +148,9 @@ def main(argv=None):
                      f"{r['wall_seconds']:.0f}" if r["wall_seconds"] else "-",
                      "-" if name == "base" else ("met" if ok else "not met")])
     doc = Document(f"Loading-rate study: example 1, damage rule {a.rule}")
-    doc.p(f"Case {a.case} at spacing {spacing:g} m; the base rate {base_step:g} m per platen "
+    doc.p(f"Case {a.case} at spacing {spacing:g} m"
+          + (f", the flaw moved by {a.flaw_shift:g} of the spacing along x" if a.flaw_shift
+             else "") + f"; the base rate {base_step:g} m per platen "
           f"per step, times the factor; crack paths compared at {crack_at * 1e3:.4g} mm; "
           f"targets: peak force within {100 * PEAK_TOL:g} % of the base rate's and crack paths "
           f"within {PATH_TOL:g} W (normalised Hausdorff distance). The paths run through the "
@@ -162,6 +173,7 @@ def main(argv=None):
     doc.write(a.out)
     runio.write_metrics(a.out,
                         {"rule": a.rule, "spacing": spacing, "base_step": base_step,
+                         "flaw_shift": a.flaw_shift, "sets": common,
                          "crack_at": crack_at,
                          "runs": results, "problems": problems})
     met = bool(verdicts) and all(verdicts) and not problems

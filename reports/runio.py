@@ -213,6 +213,19 @@ def spacing(config, frame=None):
     return float(np.median(d.min(axis=1)))
 
 
+def shifted_flaw(config, fraction):
+    """The --set that moves a case's first flaw by `fraction` of its spacing along x, which
+    changes which lattice points the flaw removes (none for fraction 0)."""
+    if not fraction:
+        return []
+    flaws = config.get("flaws") or []
+    if not flaws or "centre" not in flaws[0]:
+        raise RunError("the case has no flaw with a centre to shift")
+    cx, cy = flaws[0]["centre"]
+    cx += fraction * spacing(config)
+    return [f"flaws[1].centre=[{cx!r},{cy!r}]"]
+
+
 def specimen_size(config, frame=None):
     s = config.get("specimen", {})
     if "width" in s and "height" in s:

@@ -39,6 +39,12 @@ if(TARGET sphrock_app AND NOT SPHROCK_SANITIZE)
            COMMAND /usr/bin/python3 -m reports.selftest_crack_types
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(reports_crack_types_selftest PROPERTIES LABELS unit TIMEOUT 120)
+  # The flaw shift of the resolution and rate studies (reports/runio.py) on this build's
+  # `sphrock particles` (under a second).
+  add_test(NAME reports_flaw_shift_selftest
+           COMMAND /usr/bin/python3 -m reports.selftest_flaw_shift --build ${PROJECT_BINARY_DIR}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(reports_flaw_shift_selftest PROPERTIES LABELS unit TIMEOUT 120)
   # The sweep workflow's peak-strength measurement (reports/flow_measure.py) on synthetic
   # force curves (under a second).
   add_test(NAME reports_flow_selftest
