@@ -213,17 +213,17 @@ def spacing(config, frame=None):
     return float(np.median(d.min(axis=1)))
 
 
-def shifted_flaw(config, fraction):
-    """The --set that moves a case's first flaw by `fraction` of its spacing along x, which
-    changes which lattice points the flaw removes (none for fraction 0)."""
+def shifted_flaw(config, fraction, axis=0):
+    """The --set that moves a case's first flaw by `fraction` of its spacing along x (axis 0)
+    or y (axis 1), which changes which lattice points the flaw removes (none for fraction 0)."""
     if not fraction:
         return []
     flaws = config.get("flaws") or []
     if not flaws or "centre" not in flaws[0]:
         raise RunError("the case has no flaw with a centre to shift")
-    cx, cy = flaws[0]["centre"]
-    cx += fraction * spacing(config)
-    return [f"flaws[1].centre=[{cx!r},{cy!r}]"]
+    centre = [float(v) for v in flaws[0]["centre"]]
+    centre[axis] += fraction * spacing(config)
+    return [f"flaws[1].centre=[{centre[0]!r},{centre[1]!r}]"]
 
 
 def specimen_size(config, frame=None):

@@ -5,7 +5,8 @@ validate.json; each rule must have the two uniaxial records (both PASS: the inta
 reaches the UCS and its modulus even when coarse), the three disc records, the first failure at
 the disc's centre and the cracked set along the loaded diameter (PASS: a coarse disc still splits
 there), the flawed records beside the laboratory ratio, the 45 deg slot's first crack judged,
-the hole's four records (the hole at spacing 2.5 mm) and both runs' cracks in validate.json; the
+the hole's four records (the hole at spacing 2.5 mm, at two placements on the lattice, its roof
+stress their mean) and both runs' cracks in validate.json; the
 report must have the crack and hole sections and list what is not reproduced.
 
     /usr/bin/python3 -m reports.selftest_validate --build build      (from the repository root)
@@ -62,6 +63,15 @@ def main(argv=None):
                   f"{rule}: the 45 deg slot's first crack judged ({first})")
             hole = {x["quantity"]: x for x in recs if x["check"] == "hole"}
             check(len(hole) == 4, f"{rule}: four hole records ({list(hole)})")
+            stress = hole.get("applied stress at the first roof/floor failure, mean over "
+                              "placements", {})
+            values = stress.get("detail", "").partition(": ")[2].split(", ")
+            check(len(values) == 2 and "moved by 0, 0.5 of the spacing" in stress["detail"]
+                  and stress.get("measured") is not None
+                  and abs(sum(float(v.split()[0]) for v in values) / 2e-6
+                          / stress["measured"] - 1) < 1e-3,
+                  f"{rule}: the hole's roof stress is the mean of its two placements "
+                  f"({stress.get('measured')}; {stress.get('detail')})")
             check(f"slot_45/{rule}" in res["cracks"] and f"hole/{rule}" in res["cracks"],
                   f"{rule}: the cracks of the slot and the hole in validate.json "
                   f"({list(res['cracks'])})")

@@ -14,8 +14,9 @@ both damage rules (issue 16). It runs, measures and judges:
    failure over the peak (info: no laboratory value could be read).
 4. The crack types and their order in the flawed runs (reports.crack_types): the first crack
    judged against the laboratory description, a tensile wing crack from the flaw.
-5. The hole (cases/validation/hole.toml): the first failure tensile at the roof or floor, at an
-   applied stress within 20 % of Kirsch's estimate f_t; the side walls failing later.
+5. The hole (cases/validation/hole.toml, reports/validate_hole.py) at four placements on the
+   lattice: the first failure tensile at the roof or floor, at a mean applied stress within 20 %
+   of Kirsch's estimate f_t; the side walls failing later.
 6. What is not reproduced or not measured is listed in the report, not hidden.
 
     /usr/bin/python3 -m reports.validate --build build [--rules stress_free,crack_band]
@@ -41,8 +42,9 @@ import sys
 
 import numpy as np
 
-from reports import analysis, crack_types, runio, strength
+from reports import analysis, crack_types, runio, strength, validate_hole
 from reports.document import Document
+from reports.validate_records import record
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DISC_CASE = os.path.join(ROOT, "cases", "validation", "brazilian_disc.toml")
@@ -54,16 +56,6 @@ RATE_SET = "loading.displacement_per_step=2e-8"
 DISC_SETS = ["loading.target_displacement=1.2e-4", "loading.stop_below_peak_fraction=0.5",
              "output.frames=[" + ", ".join(f"{5e-6 * k:.6g}" for k in range(1, 25)) + "]"]
 DISC_QUICK_SETS = ["specimen.spacing=2.5e-3", "loading.displacement_per_step=1.25e-7"]
-HOLE_CASE = os.path.join(ROOT, "cases", "validation", "hole.toml")
-HOLE_QUICK_SETS = ["specimen.spacing=2.5e-3", "loading.displacement_per_step=1.25e-7",
-                   "output.frames=[1e-4, 2e-4, 3e-4]"]
-# The applied stress at the first roof or floor crack within 20 % of Kirsch's estimate, the
-# tensile strength over the roof's factor (set here before the first measurement: the issue asks
-# for "near"; the finite-width plate moves the roof's factor by a few per cent, the free hole
-# edge of Ren et al.'s method by about 7 %, docs/compare.md).
-ROOF_TOL = 0.20
-KIRSCH_ROOF = 1.0  # roof tension over the remote compression, infinite plate
-KIRSCH_SIDE = 3.0  # side-wall compression over the remote compression, infinite plate
 # Laboratory series that describe the first cracks of one open flaw as tensile wing cracks
 # (qualitative: validation/data/crack_types.csv).
 WING_SOURCE = ("Wong & Einstein 2009 (tensile wing cracks are the primary cracks); sandstone "
@@ -73,28 +65,6 @@ TENSILE_TOL = 0.10  # the Brazilian tensile strength within 10 % of the input (i
 CENTRE_TOL = 0.10   # the first failure within this fraction of D from the centre (set here)
 AXIS_TOL = 10.0     # the crack within 10 deg of the loaded diameter (issue 16)
 LAB_SOURCE = "validation/data/single_flaw_strength.csv"
-
-
-def record(rule, check, quantity, measured, reference, tol, unit, kind, source, detail=""):
-    """One judged or info record; kind: relative, absolute, at_most, holds (a statement: measured
-    1 or 0, what was seen in detail), info."""
-    if kind == "info":
-        verdict = "info"
-    elif measured is None or (isinstance(measured, float) and not math.isfinite(measured)):
-        verdict = "not measured"
-    elif kind == "relative":
-        verdict = "PASS" if abs(measured / reference - 1.0) <= tol else "FAIL"
-    elif kind == "absolute":
-        verdict = "PASS" if abs(measured - reference) <= tol else "FAIL"
-    elif kind == "at_most":
-        verdict = "PASS" if measured <= tol else "FAIL"
-    elif kind == "holds":  # measured: 1 when the statement holds, 0 when not
-        verdict = "PASS" if measured == 1 else "FAIL"
-    else:
-        verdict = "info"
-    return {"rule": rule, "check": check, "quantity": quantity, "measured": measured,
-            "reference": reference, "tolerance": tol, "unit": unit, "kind": kind,
-            "verdict": verdict, "source": source, "detail": detail}
 
 
 # ---------------------------------------------------------------- the Brazilian disc
@@ -212,41 +182,6 @@ def crack_records(rule, name, res):
                    seen)]
 
 
-def hole_records(rule, res, mat):
-    """The hole, from the first failures within 3 spacings of its surface in the last frame
-    (crack_types.hole_sectors): the first at the roof or floor and tensile, at an applied stress
-    near Kirsch's estimate f_t / KIRSCH_ROOF; the side walls later (their start against UCS /
-    KIRSCH_SIDE, info)."""
-    sec = res["hole_sectors"][0]
-    roof, side = sec["roof/floor"], sec["side wall"]
-    ft = float(mat["tensile_strength"])
-    ucs_mc = strength.ucs(float(mat["cohesion"]), float(mat["friction_angle"]))
-    src = "Kirsch: roof tension = the applied compression (infinite plate)"
-    end = f"no side-wall failure up to the last frame, {res['final_displacement'] * 1e3:.3g} mm"
-    first_roof = None if roof is None else int(
-        roof["first_mode"] == "tensile" and (side is None or roof["start"] < side["start"]))
-    return [
-        record(rule, "hole", "first failure: tensile, at the roof or floor", first_roof, None,
-               None, "-", "holds", "issue 16; " + src,
-               "no failure at the hole" if roof is None else
-               f"roof/floor {roof['first_mode']} at {roof['start'] * 1e3:.4f} mm "
-               f"({roof['start_stress'] / 1e6:.3g} MPa applied)"),
-        record(rule, "hole", "applied stress at the first roof/floor failure",
-               None if roof is None else roof["start_stress"], ft / KIRSCH_ROOF, ROOF_TOL, "Pa",
-               "relative", src + f"; f_t = {ft / 1e6:g} MPa (tolerance set here)"),
-        record(rule, "hole", "side walls fail after the roof/floor",
-               None if roof is None else int(side is not None and side["start"] > roof["start"]),
-               None, None, "-", "holds", "issue 16",
-               end if side is None else
-               f"side wall from {side['start'] * 1e3:.4f} mm ({side['start_stress'] / 1e6:.3g} "
-               f"MPa applied), first {side['first_mode']}; {side['failed']} failed, "
-               f"{100 * side['tensile_share']:.0f} % tensile"),
-        record(rule, "hole", "applied stress at the first side-wall failure",
-               None if side is None else side["start_stress"], ucs_mc / KIRSCH_SIDE, None, "Pa",
-               "info", "UCS / 3 (Kirsch, infinite plate; Mohr-Coulomb UCS of the input)"),
-    ]
-
-
 NOT_REPRODUCED = [
     "The crack types are sphrock's classes on Wong & Einstein's two axes (geometry, mechanism): "
     "their seven type definitions were not in the text read, so only the first crack is judged "
@@ -330,6 +265,12 @@ def report(a, rules, records, discs, problems, flawed, holes):
                                flawed)
     crack_types.report_section(doc, a.out, "The hole: where the rock around it cracks first",
                                holes)
+    doc.p("The hole ran with its centre moved by 0, 1/n, ... of the spacing along y (n = "
+          f"{validate_hole.QUICK_SHIFTS if a.quick else validate_hole.SHIFTS}): the particles "
+          "nearest its roof and floor then sit at other distances from its surface, and the "
+          "stress at the first roof failure moves with them. The judged records give each "
+          "placement's value and judge their mean; the sectors and maps above are of the "
+          "case's own placement.")
     doc.h("What is not reproduced or not measured")
     doc.bullets(NOT_REPRODUCED)
     return doc
@@ -408,23 +349,9 @@ def main(argv=None):
                 continue
             flawed[(rule, name)] = res
             records += crack_records(rule, name, res)
-    # 4: the hole.
-    holes = {}
-    for rule in rules:
-        rundir = os.path.join(a.runs, "hole", rule)
-        if not a.skip_run:
-            sets = ((HOLE_QUICK_SETS if a.quick else [RATE_SET]) + list(a.set)
-                    + [f"material.damage_rule={rule}"])
-            r = analysis.run_case(a.build, HOLE_CASE, rundir, sets, a.threads, timeout=3600)
-            print(f"hole/{rule}: rc {r['rc']}, {r['wall_s']:.1f} s", flush=True)
-            if r["rc"] not in (0, 3):
-                problems.append(f"hole/{rule}: sphrock run exited {r['rc']}: {r['stderr'][-400:]}")
-        try:
-            holes[(rule, "hole")] = crack_types.classify_run(rundir)
-            records += hole_records(rule, holes[(rule, "hole")],
-                                    runio.read_config(rundir)["material"])
-        except (runio.RunError, OSError, KeyError, ValueError) as e:
-            problems.append(f"hole/{rule}: measurement failed: {e}")
+    # 4: the hole, at several placements on the lattice.
+    hole_records, holes = validate_hole.run(a, rules, problems)
+    records += hole_records
     report(a, rules, records, discs, problems, flawed, holes).write(a.out)
     with open(os.path.join(a.out, "validate.json"), "w") as f:
         cracks = {f"{name}/{rule}": {"frame_displacement": r["frame_displacement"],
