@@ -322,14 +322,10 @@ def main(argv=None):
         if not a.skip_run:
             sets = ((DISC_QUICK_SETS if a.quick else DISC_SETS) + list(a.set)
                     + [f"material.damage_rule={rule}"])
-            r = analysis.run_case(a.build, DISC_CASE, rundir, sets, a.threads, timeout=3600)
-            print(f"brazilian_disc/{rule}: rc {r['rc']}, {r['wall_s']:.1f} s", flush=True)
-            # Exit 3, a numerical failure, is a result: the run stops with the message in its
-            # summary and keeps what it wrote; the records come from the steps before, and the
-            # disc table shows the status.
-            if r["rc"] not in (0, 3):
-                problems.append(f"brazilian_disc/{rule}: sphrock run exited {r['rc']}: "
-                                f"{r['stderr'][-400:]}")
+            # Exit 3, a numerical failure, is a result: the records come from the steps before,
+            # and the disc table shows the status.
+            analysis.run_noted(a.build, DISC_CASE, rundir, sets, a.threads,
+                               f"brazilian_disc/{rule}", problems)
         try:
             discs[rule] = measure_disc(rundir)
             records += disc_records(rule, discs[rule])

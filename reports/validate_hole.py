@@ -52,11 +52,7 @@ def run(a, rules, problems):
             if not a.skip_run:
                 sets = (base + [f"material.damage_rule={rule}"]
                         + runio.shifted_flaw(config, shift, axis=1))
-                r = analysis.run_case(a.build, CASE, rundir, sets, a.threads, timeout=3600)
-                print(f"{name}: rc {r['rc']}, {r['wall_s']:.1f} s", flush=True)
-                if r["rc"] not in (0, 3):
-                    problems.append(f"{name}: sphrock run exited {r['rc']}: "
-                                    f"{r['stderr'][-400:]}")
+                analysis.run_noted(a.build, CASE, rundir, sets, a.threads, name, problems)
             try:
                 res = crack_types.classify_run(rundir)
             except (runio.RunError, OSError, KeyError, ValueError) as e:
