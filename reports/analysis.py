@@ -58,13 +58,13 @@ def run_case(build, case, rundir, sets=(), threads=2, timeout=3600):
             "load_average_1min_end": os.getloadavg()[0]}
 
 
-def run_noted(build, case, rundir, sets, threads, name, problems, timeout=3600):
-    """run_case, its exit status and wall time printed under `name`; an exit other than 0 or 3
-    (3: a numerical failure, a result: the run keeps what it wrote and its summary says where
-    it stopped) is added to `problems`. Returns run_case's dict."""
+def run_noted(build, case, rundir, sets, threads, name, problems, timeout=3600, accept=(0, 3)):
+    """run_case, its exit status and wall time printed under `name`; an exit not in `accept`
+    is added to `problems` (by default 3 is accepted: a numerical failure is a result, the run
+    keeps what it wrote and its summary says where it stopped). Returns run_case's dict."""
     r = run_case(build, case, rundir, sets, threads, timeout=timeout)
     print(f"{name}: rc {r['rc']}, {r['wall_s']:.1f} s", flush=True)
-    if r["rc"] not in (0, 3):
+    if r["rc"] not in accept:
         problems.append(f"{name}: sphrock run exited {r['rc']}: {r['stderr'][-400:]}")
     return r
 

@@ -83,11 +83,9 @@ def main(argv=None):
         sets = [f"specimen.spacing={dx!r}", f"loading.displacement_per_step={step!r}",
                 f"loading.target_displacement={TO!r}", f"output.frames=[{TO!r}]"]
         if not a.skip_run:
-            r = analysis.run_case(a.build, CASE, rundir, sets, a.threads)
-            print(f"spacing {dx * 1e3:.4f} mm: rc {r['rc']}, {r['wall_s']:.1f} s", flush=True)
+            r = analysis.run_noted(a.build, CASE, rundir, sets, a.threads,
+                                   f"spacing {dx * 1e3:.4f} mm", problems, accept=(0,))
             if r["rc"] != 0:
-                problems.append(f"spacing {dx:g}: sphrock run exited {r['rc']}: "
-                                f"{r['stderr'][-300:]}")
                 continue
         try:
             res = crack_types.classify_run(rundir)

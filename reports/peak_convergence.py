@@ -121,10 +121,7 @@ def run_one(a, rule, tag, k, n, problems):
             f"loading.target_displacement={a.to!r}", "output.frames=[]"]
     sets += case_sets + a.set + shifted_flaw(a.build, tag, k, n, a.set)
     if not a.skip_run:
-        r = analysis.run_case(a.build, case, rundir, sets, a.threads)
-        print(f"{name}: rc {r['rc']}, {r['wall_s']:.1f} s", flush=True)
-        if r["rc"] not in (0, 3):
-            problems.append(f"{name}: exit {r['rc']}: {r['stderr'][-300:]}")
+        analysis.run_noted(a.build, case, rundir, sets, a.threads, name, problems)
     try:
         s = runio.read_summary(rundir)
     except Exception as e:  # noqa: BLE001 - reported, not fatal

@@ -96,11 +96,9 @@ def main(argv=None):
                          f"loading.target_displacement={a.to!r}",
                          f"loading.stop_below_peak_fraction={a.stop_below!r}",
                          "output.frames=[" + ", ".join(f"{f:.6g}" for f in frames) + "]"]
-        r = analysis.run_case(a.build, a.case, os.path.join(a.runs, a.rule, name), sets,
-                              a.threads)
-        print(f"{name}: rc {r['rc']}, {r['wall_s']:.1f} s", flush=True)
-        if r["rc"] not in (0, 3):  # 3: stopped after the specimen came apart
-            problems.append(f"{name}: sphrock run exited {r['rc']}: {r['stderr'][-300:]}")
+        # exit 3 (stopped after the specimen came apart) is a result
+        analysis.run_noted(a.build, a.case, os.path.join(a.runs, a.rule, name), sets,
+                           a.threads, name, problems)
     crack_at = a.crack_at
     if crack_at is None:
         try:

@@ -65,11 +65,10 @@ def main(argv=None):
             check(len(hole) == 4, f"{rule}: four hole records ({list(hole)})")
             stress = hole.get("applied stress at the first roof/floor failure, mean over "
                               "placements", {})
-            values = stress.get("detail", "").partition(": ")[2].split(", ")
-            check(len(values) == 2 and "moved by 0, 0.5 of the spacing" in stress["detail"]
-                  and stress.get("measured") is not None
-                  and abs(sum(float(v.split()[0]) for v in values) / 2e-6
-                          / stress["measured"] - 1) < 1e-3,
+            values = stress.get("values") or []
+            check(len(values) == 2 and None not in values
+                  and "moved by 0, 0.5 of the spacing" in stress["detail"]
+                  and abs(sum(values) / 2 / stress["measured"] - 1) < 1e-12,
                   f"{rule}: the hole's roof stress is the mean of its two placements "
                   f"({stress.get('measured')}; {stress.get('detail')})")
             check(f"slot_45/{rule}" in res["cracks"] and f"hole/{rule}" in res["cracks"],

@@ -363,12 +363,9 @@ def main(argv=None):
             if not a.skip_run:
                 sets = (QUICK_SETS if a.quick else []) + list(a.set) + [
                     f"material.damage_rule={rule}"]
-                r = analysis.run_case(a.build, case, rundir, sets, a.threads, timeout=4 * 3600)
-                runs[f"{rule}/{name}"] = r
-                print(f"{rule}/{name}: rc {r['rc']}, {r['wall_s']:.1f} s", flush=True)
-                if r["rc"] != 0:
-                    problems.append(f"{rule}/{name}: sphrock run exited {r['rc']}: "
-                                    f"{r['stderr'][-400:]}")
+                runs[f"{rule}/{name}"] = analysis.run_noted(
+                    a.build, case, rundir, sets, a.threads, f"{rule}/{name}", problems,
+                    timeout=4 * 3600, accept=(0,))
             try:
                 results[rule][name] = measure(rundir)
             except (runio.RunError, OSError, KeyError, ValueError) as e:

@@ -72,11 +72,9 @@ def run_point(a, base, sweep, v, problems):
     if not a.skip_run:
         tpl = template(a.cases, sweep, v * scale)
         case, sets = (tpl, []) if tpl else (base, [f"flaws[1].{key}={v!r}"])
-        r = analysis.run_case(a.build, case, rundir, list(a.set) + sets, a.threads)
+        r = analysis.run_noted(a.build, case, rundir, list(a.set) + sets, a.threads, name,
+                               problems, accept=(0,))
         wall = r["wall_s"]
-        print(f"{name}: rc {r['rc']}, {wall:.1f} s", flush=True)
-        if r["rc"] != 0:
-            problems.append(f"{name}: sphrock run exited {r['rc']}: {r['stderr'][-300:]}")
     try:
         m = analysis.analyse(a.build, rundir, a.out, name, f"{sweep} = {v * scale:g}")
     except MEASURE_ERRORS as e:

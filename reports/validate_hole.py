@@ -92,33 +92,36 @@ def hole_records(rule, placements, mat):
     later = [r is not None and s is not None and s["start"] > r["start"]
              for r, s in zip(roofs, sides)]
     case_roof, case_side = roofs[0], sides[0]
-    roof_stress = (None if any(r is None for r in roofs)
-                   else sum(r["start_stress"] for r in roofs) / n)
-    side_stress = (None if any(s is None for s in sides)
-                   else sum(s["start_stress"] for s in sides) / n)
+    case = "the case's" if placements[0][0] == 0 else f"moved {placements[0][0]:g} dx"
+    roof_values = [None if r is None else r["start_stress"] for r in roofs]
+    side_values = [None if s is None else s["start_stress"] for s in sides]
+    roof_stress = None if None in roof_values else sum(roof_values) / n
+    side_stress = None if None in side_values else sum(side_values) / n
     end = f"no side-wall failure up to the last frame, {placements[0][2] * 1e3:.3g} mm"
     return [
         record(rule, "hole", "first failure: tensile, at the roof or floor",
                None if case_roof is None else int(all(first)), None, None, "-", "holds",
                "issue 16; " + SOURCE,
                "no failure at the hole" if case_roof is None else
-               f"{sum(first)} of {n} placements; the case's: roof/floor "
+               f"{sum(first)} of {n} placements; {case}: roof/floor "
                f"{case_roof['first_mode']} at {case_roof['start'] * 1e3:.4f} mm "
                f"({_mpa(case_roof)} MPa applied)"),
         record(rule, "hole", "applied stress at the first roof/floor failure, mean over "
                "placements", roof_stress, ft / KIRSCH_ROOF, ROOF_TOL, "Pa", "relative",
                SOURCE + f"; f_t = {ft / 1e6:g} MPa (tolerance set here)",
-               f"{where}: " + ", ".join("-" if r is None else _mpa(r) for r in roofs) + " MPa"),
+               f"{where}: " + ", ".join("-" if r is None else _mpa(r) for r in roofs) + " MPa",
+               roof_values),
         record(rule, "hole", "side walls fail after the roof/floor",
                None if case_roof is None else int(all(later)), None, None, "-", "holds",
                "issue 16",
                end if case_side is None else
-               f"{sum(later)} of {n} placements; the case's: side wall from "
+               f"{sum(later)} of {n} placements; {case}: side wall from "
                f"{case_side['start'] * 1e3:.4f} mm ({_mpa(case_side)} MPa applied), first "
                f"{case_side['first_mode']}; {case_side['failed']} failed, "
                f"{100 * case_side['tensile_share']:.0f} % tensile"),
         record(rule, "hole", "applied stress at the first side-wall failure, mean over "
                "placements", side_stress, ucs_mc / KIRSCH_SIDE, None, "Pa", "info",
                "UCS / 3 (Kirsch, infinite plate; Mohr-Coulomb UCS of the input)",
-               f"{where}: " + ", ".join("-" if s is None else _mpa(s) for s in sides) + " MPa"),
+               f"{where}: " + ", ".join("-" if s is None else _mpa(s) for s in sides) + " MPa",
+               side_values),
     ]

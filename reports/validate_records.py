@@ -3,9 +3,11 @@ against what reference, with which tolerance, the verdict and the source."""
 import math
 
 
-def record(rule, check, quantity, measured, reference, tol, unit, kind, source, detail=""):
+def record(rule, check, quantity, measured, reference, tol, unit, kind, source, detail="",
+           values=None):
     """One judged or info record; kind: relative, absolute, at_most, holds (a statement: measured
-    1 or 0, what was seen in detail), info."""
+    1 or 0, what was seen in detail), info. `values`: the single measurements that `measured`
+    summarises (e.g. one per placement), kept in the record when given."""
     if kind == "info":
         verdict = "info"
     elif measured is None or (isinstance(measured, float) and not math.isfinite(measured)):
@@ -20,6 +22,9 @@ def record(rule, check, quantity, measured, reference, tol, unit, kind, source, 
         verdict = "PASS" if measured == 1 else "FAIL"
     else:
         verdict = "info"
-    return {"rule": rule, "check": check, "quantity": quantity, "measured": measured,
-            "reference": reference, "tolerance": tol, "unit": unit, "kind": kind,
-            "verdict": verdict, "source": source, "detail": detail}
+    out = {"rule": rule, "check": check, "quantity": quantity, "measured": measured,
+           "reference": reference, "tolerance": tol, "unit": unit, "kind": kind,
+           "verdict": verdict, "source": source, "detail": detail}
+    if values is not None:
+        out["values"] = values
+    return out
